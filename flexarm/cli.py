@@ -1,0 +1,82 @@
+"""Command line: ``flexarm eigen ...`` and the other subcommands.
+
+Errors go to stderr with exit status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from flexarm import modal
+
+__all__ = ["main"]
+
+_ALL_MODELS = modal.MODELS + ("continuum",)
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that exits with status 2 and a one-line message on any error."""
+
+    def error(self, message):
+        self.print_usage(sys.stderr)
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def _add_parameters(p):
+    for name, flag in (("alpha_m1", "--alpha-m1"), ("alpha_m2", "--alpha-m2"),
+                       ("alpha_M", "--alpha-M"), ("alpha_L", "--alpha-L"), ("chi", "--chi")):
+        p.add_argument(flag, dest=name, type=float, default=1.0, metavar="X",
+                       help=f"{name} [-] (default 1)")
+
+
+def _params(args):
+    return {k: getattr(args, k) for k in modal.PARAMETERS}
+
+
+def _cmd_eigen(args):
+    if args.modes < 1:
+        raise ValueError(f"--modes must be >= 1, got {args.modes}")
+    params = _params(args)
+    roots = modal.eigenvalues(**params, model=args.model, n_modes=args.modes)
+    if args.json:
+        print(json.dumps({"beta_bar": [float(x) for x in roots], "model": args.model,
+                          "params": params}))
+    else:
+        print(f"model {args.model}, " + ", ".join(f"{k}={v:g}" for k, v in params.items()))
+        for i, x in enumerate(roots, 1):
+            print(f"beta_bar_{i} = {x:.10f}")
+    return 0
+
+
+def _build_parser():
+    parser = _Parser(prog="flexarm", description=__doc__.splitlines()[0])
+    from flexarm import __version__
+
+    parser.add_argument("--version", action="version", version=f"flexarm {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    p = sub.add_parser("eigen", help="eigenvalues beta_bar of the frequency equation")
+    _add_parameters(p)
+    p.add_argument("--model", choices=_ALL_MODELS, default="published",
+                   help="model variant (default published)")
+    p.add_argument("--modes", type=int, default=6, metavar="N", help="number of roots (default 6)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(func=_cmd_eigen)
+    return parser
+
+
+def main(argv=None):
+    """Entry point of the ``flexarm`` console script; returns the exit status."""
+    argv = sys.argv[1:] if argv is None else list(argv)
+    parser = _build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except (ValueError, ImportError) as exc:
+        print(f"flexarm {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,40 @@
+"""Render the HTML report from the workflow's datasets (Snakemake script)."""
+
+from pathlib import Path
+
+import xarray as xr
+
+from flexarm.compare import load_errata, summary_counts
+from flexarm.report import errata_context, provenance, render, study_context
+from flexarm.workflow import logged
+
+
+def _open(path):
+    with xr.open_dataset(path) as ds:
+        return ds.load()
+
+
+with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
+    sm = snakemake  # noqa: F821
+    cfg = sm.params.cfg
+    out = Path(sm.output[0])
+    names = sorted(cfg["studies"])
+    studies = {n: {"cfg": cfg["studies"][n], "ds": _open(p)} for n, p in zip(names, sm.input.studies)}
+    comparisons = {Path(p).stem: _open(p) for p in sm.input.tables}
+    sections = []
+    for n in names:
+        fig = Path(sm.input.figures[names.index(n)]).relative_to(out.parent).as_posix()
+        sections.append(study_context(n, cfg["studies"][n], studies[n]["ds"], comparisons.get(n),
+                                      figure=fig))
+    hit, total = summary_counts(comparisons.values(), "published")
+    hit_c, total_c = summary_counts(comparisons.values(), "consistent")
+    context = {
+        "tolerance": cfg["tolerance"],
+        "count": {"hit": hit, "total": total, "hit_consistent": hit_c, "total_consistent": total_c},
+        "studies": sections,
+        "errata": errata_context(load_errata(sm.input.errata), studies, comparisons,
+                                 cfg["tolerance"]),
+        "provenance": provenance(sm.params.config_hash),
+    }
+    render(context, sm.params.template_dir, out)
+    log(f"{hit} of {total} printed cells reproduced within {cfg['tolerance']:g} -> {out}")
