@@ -78,7 +78,7 @@ def _schema_error(err):
         extra = sorted(set(err.instance) - set(err.schema.get("properties", {})))
         return ConfigError(f"{_key(path + [extra[0]])}: unknown key {extra[0]!r}; allowed here: "
                            f"{_allowed(err)[len('only the keys '):]}")
-    if err.validator == "propertyNames":
+    if err.validator == "propertyNames" or "propertyNames" in err.schema_path:
         return ConfigError(f"{_key(path)}: study name {err.instance!r} is not allowed; "
                            f"use letters, digits and underscores, starting with a letter")
     if err.validator == "required":
@@ -149,9 +149,12 @@ def check(config, schema=None, *, published=None):
         err = errors[0]
         if err.validator == "oneOf" and err.context:
             # the branch of the right type says what is wrong (e.g. an empty list)
+            deepest = max(err.context, key=lambda e: len(e.absolute_path))
             typed = [e for e in err.context if e.validator != "type"]
-            if typed:
-                err = max(typed, key=lambda e: len(e.absolute_path))
+            if len(deepest.absolute_path) > len(err.absolute_path):
+                err = deepest
+            elif typed:
+                err = typed[0]
         raise _schema_error(err)
     cfg = copy.deepcopy(config)
     _fill_defaults(cfg, schema, schema)

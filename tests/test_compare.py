@@ -1,0 +1,86 @@
+"""The paper's five tables: every printed cell reproduced by the published variant."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from flexarm import config as fxconfig
+from flexarm.compare import compare_study, load_errata, load_published, summary_counts
+from flexarm.io import eigen_dataset, merge_chunks, write_netcdf
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(scope="module")
+def comparisons(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("cmp")
+    with open(ROOT / "config" / "config.yaml") as fh:
+        cfg = fxconfig.check(yaml.safe_load(fh))
+    published = load_published(ROOT / cfg["published_tables"])
+    errata = load_errata(ROOT / cfg["errata"])
+    out = {}
+    for name, study in cfg["studies"].items():
+        grid = fxconfig.study_grid(study)
+        paths = []
+        for model in study["models"]:
+            path = tmp / f"{name}-{model}.nc"
+            write_netcdf(eigen_dataset(grid, model=model, n_modes=6, study=name,
+                                       varies=study["vary"]), path)
+            paths.append(path)
+        ds = merge_chunks(paths)
+        out[name] = compare_study(ds, published[study["published"]], table=study["published"],
+                                  errata=errata, tolerance=cfg["tolerance"])
+    return out
+
+
+def test_published_variant_reproduces_all_216_cells(comparisons):
+    assert summary_counts(comparisons.values(), "published") == (216, 216)
+
+
+def test_consistent_variant_misses_30_cells_of_table_3_only(comparisons):
+    assert summary_counts(comparisons.values(), "consistent") == (186, 216)
+    misses = {n: int((~c.reproduced.sel(model="consistent")).sum()) for n, c in comparisons.items()}
+    assert misses == {"table1": 0, "table2": 0, "table3": 30, "table4": 0, "table5": 0}
+
+
+def test_table5_erratum_is_applied_as_data(comparisons):
+    c = comparisons["table5"]
+    row = int(np.nonzero(c.printed_label.values == 0.75)[0][0])
+    assert float(c.compared_at[row]) == 0.5 and "0.5" in str(c.erratum.values[row])
+    others = [i for i in range(c.sizes["row"]) if i != row]
+    np.testing.assert_array_equal(c.compared_at.values[others], c.printed_label.values[others])
+
+
+def test_without_the_erratum_the_075_row_is_not_reproduced(comparisons, tmp_path):
+    with open(ROOT / "config" / "config.yaml") as fh:
+        cfg = fxconfig.check(yaml.safe_load(fh))
+    study = cfg["studies"]["table5"]
+    path = tmp_path / "t5.nc"
+    write_netcdf(eigen_dataset(fxconfig.study_grid(study), model="published", n_modes=6,
+                               varies=study["vary"]), path)
+    c = compare_study(merge_chunks([path]), load_published(ROOT / cfg["published_tables"])["table5"],
+                      table="table5", errata=[], tolerance=1e-4)
+    ok = c.reproduced.sel(model="published").values
+    row = int(np.nonzero(c.printed_label.values == 0.75)[0][0])
+    assert not ok[row].any() and ok.sum() == 30 - 6
+    # SPEC section 3: alpha_L = 0.75 gives 0.8192, 1.5812, 4.0912, 5.1248, 7.4258, 8.9909
+    np.testing.assert_allclose(c.computed.sel(model="published").values[row],
+                               [0.8192, 1.5812, 4.0912, 5.1248, 7.4258, 8.9909], atol=6e-5)
+
+
+def test_interrupted_write_leaves_no_file(tmp_path, monkeypatch):
+    import xarray as xr
+
+    ds = eigen_dataset({k: np.ones(2) for k in ("alpha_m1", "alpha_m2", "alpha_M", "alpha_L", "chi")},
+                       model="published", n_modes=2)
+
+    def boom(self, path, *a, **k):
+        Path(path).write_bytes(b"half a file")
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(xr.Dataset, "to_netcdf", boom)
+    with pytest.raises(KeyboardInterrupt):
+        write_netcdf(ds, tmp_path / "out.nc")
+    assert list(tmp_path.iterdir()) == []

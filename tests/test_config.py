@@ -1,0 +1,116 @@
+"""Config validation: every kind of bad value stops with a message naming key, value, rule."""
+
+import copy
+from pathlib import Path
+
+import pytest
+import yaml
+
+from flexarm import config as fxconfig
+from flexarm.compare import load_published
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture()
+def cfg():
+    with open(ROOT / "config" / "config.yaml") as fh:
+        return yaml.safe_load(fh)
+
+
+@pytest.fixture()
+def published():
+    return load_published(ROOT / "data" / "published_tables.yaml")
+
+
+def test_shipped_config_is_valid_and_defaults_are_filled(cfg, published):
+    out = fxconfig.check(cfg, published=published)
+    assert out["studies"]["table1"]["models"] == ["published", "consistent"]
+    assert out["studies"]["table1"]["n_modes"] == 6
+    assert out["studies"]["table2"]["fixed"] == {"alpha_M": 1.0, "alpha_L": 1.0, "chi": 1.0}
+    assert cfg["studies"]["table1"].get("n_modes") is None          # input left unchanged
+    assert fxconfig.config_hash(out) == fxconfig.config_hash(copy.deepcopy(out))
+
+
+def test_every_schema_key_has_description_and_default():
+    schema = fxconfig.load_schema()
+
+    def walk(node, path):
+        for key, sub in node.get("properties", {}).items():
+            assert "description" in sub, f"{path}.{key} has no description"
+            required = key in node.get("required", [])
+            assert "default" in sub or required or path.endswith("values"), \
+                f"{path}.{key} has no default"
+            walk(sub, f"{path}.{key}")
+        for sub in node.get("oneOf", []):
+            walk(sub, path)
+
+    walk(schema, "config")
+    for name, d in schema["$defs"].items():
+        walk(d, name)
+
+
+def set_in(cfg, path, value):
+    node = cfg
+    for part in path[:-1]:
+        node = node.setdefault(part, {})
+    node[path[-1]] = value
+    return cfg
+
+
+@pytest.mark.parametrize("path, value, message", [
+    (["bogus"], 1, r"config\.bogus: unknown key 'bogus'; allowed here: errata, points_per_job"),
+    (["studies", "table1", "colour"], "red", r"config\.studies\.table1\.colour: unknown key"),
+    (["studies", "table1", "fixed", "gamma"], 1, r"fixed\.gamma: unknown key 'gamma'; allowed here: "
+                                               r"alpha_L, alpha_M, alpha_m1, alpha_m2, chi"),
+    (["points_per_job"], "many", r"config\.points_per_job: value 'many' is not allowed; allowed: "
+                                 r"a value of type integer"),
+    (["points_per_job"], 0, r"config\.points_per_job: value 0 is not allowed; allowed: a value >= 1"),
+    (["tolerance"], 0, r"config\.tolerance: value 0 is not allowed; allowed: a value > 0"),
+    (["studies", "table1", "values"], [], r"config\.studies\.table1\.values: value \[\] is not "
+                                          r"allowed; allowed: a list of at least 1 item"),
+    (["studies", "table1", "values"], [0, "x"], r"values\[1\]: value 'x' is not allowed; allowed: "
+                                                r"a value of type number"),
+    (["studies", "table1", "values"], [0, -1], r"values\[1\]: value -1\.0 is not allowed for "
+                                               r"alpha_m2; allowed: >= 0"),
+    (["studies", "table3", "values"], [1, 0], r"table3\.values\[1\]: value 0\.0 is not allowed "
+                                              r"for chi; allowed: > 0"),
+    (["studies", "table1", "values"], [1, 1], r"value 1\.0 appears twice"),
+    (["studies", "table1", "values"], {"start": 0, "stop": 1}, r"missing required key 'num'"),
+    (["studies", "table1", "values"], {"start": 2, "stop": 1, "num": 3},
+     r"values\.stop: value 1 is not allowed; allowed: >= start"),
+    (["studies", "table1", "models"], ["published", "fancy"],
+     r"models\[1\]: value 'fancy' is not allowed; allowed: one of published, consistent"),
+    (["studies", "table1", "models"], [], r"models: value \[\] is not allowed"),
+    (["studies", "table1", "vary"], ["alpha_x"], r"vary\[0\]: value 'alpha_x' is not allowed; "
+                                                 r"allowed: one of alpha_m1, alpha_m2"),
+    (["studies", "table1", "n_modes"], 0, r"n_modes: value 0 is not allowed; allowed: a value >= 1"),
+    (["studies", "table1", "fixed"], {"alpha_M": -2.0}, r"fixed\.alpha_M: value -2\.0 is not "
+                                                        r"allowed for alpha_M; allowed: > 0"),
+    (["studies", "table1", "fixed"], {"alpha_m2": 3.0}, r"fixed\.alpha_m2: alpha_m2 is varied"),
+    (["studies", "table1", "published"], "table9", r"published: value 'table9' is not allowed; "
+                                                   r"allowed: one of table1, table2"),
+    (["studies", "bad-name"], {"vary": ["chi"], "values": [1]}, r"study name 'bad-name'"),
+    (["studies", "t"], {"values": [1]}, r"config\.studies\.t: missing required key 'vary'"),
+])
+def test_bad_values_are_named(cfg, published, path, value, message):
+    set_in(cfg, path, value)
+    with pytest.raises(fxconfig.ConfigError, match=message):
+        fxconfig.check(cfg, published=published)
+
+
+def test_nan_grid_value_rejected(cfg):
+    cfg["studies"]["table1"]["values"] = [0.0, float("nan")]
+    with pytest.raises(fxconfig.ConfigError, match=r"values\[1\]: value nan .* finite"):
+        fxconfig.check(cfg)
+
+
+def test_large_grid_is_chunked_not_one_job_per_point(cfg):
+    cfg["studies"]["big"] = {"vary": ["alpha_m2"], "values": {"start": 0, "stop": 20, "num": 10000}}
+    out = fxconfig.check(cfg)
+    chunks = fxconfig.chunks(out, "big")
+    assert len(chunks) == 20 and chunks[0] == (0, 500) and chunks[-1] == (9500, 10000)
+    out["studies"]["big"]["points_per_job"] = 3000
+    assert [b - a for a, b in fxconfig.chunks(out, "big")] == [3000, 3000, 3000, 1000]
+    grid = fxconfig.study_grid(out["studies"]["big"])
+    assert grid["alpha_m2"][-1] == 20 and set(grid["chi"]) == {1.0}

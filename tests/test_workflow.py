@@ -1,0 +1,152 @@
+"""The Snakemake workflow on a small config: chunking, NetCDF contents, report, bad config."""
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import xarray as xr
+import yaml
+
+ROOT = Path(__file__).resolve().parent.parent
+SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
+
+SMALL = {
+    "points_per_job": 10,
+    "studies": {
+        "sweep": {"vary": ["alpha_m2"], "values": {"start": 0, "stop": 5, "num": 25},
+                  "models": ["published"], "n_modes": 3, "title": "A sweep"},
+        "table3": {"vary": ["chi"], "values": [0.5, 0.75, 1, 1.25, 1.5, 2],
+                   "published": "table3", "title": "Table 3"},
+    },
+}
+
+
+def make_workdir(tmp_path, cfg):
+    (tmp_path / "config").mkdir()
+    shutil.copytree(ROOT / "data", tmp_path / "data")
+    with open(tmp_path / "config" / "config.yaml", "w") as fh:
+        yaml.safe_dump(cfg, fh)
+    return tmp_path
+
+
+def snakemake(workdir, *args):
+    return subprocess.run([SNAKEMAKE, "-s", str(ROOT / "Snakefile"), "--cores", "2", *args],
+                          cwd=workdir, capture_output=True, text=True)
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    wd = make_workdir(tmp_path_factory.mktemp("wf"), SMALL)
+    res = snakemake(wd)
+    assert res.returncode == 0, res.stderr[-3000:]
+    return wd
+
+
+@pytest.mark.slow
+def test_grid_is_split_into_chunks_per_model(built):
+    chunks = sorted(p.relative_to(built / "results" / "chunks").as_posix()
+                    for p in (built / "results" / "chunks").rglob("*.nc"))
+    assert chunks == ["sweep/published/0000.nc", "sweep/published/0001.nc",
+                      "sweep/published/0002.nc", "table3/consistent/0000.nc",
+                      "table3/published/0000.nc"]
+    assert not list((built / "results").rglob("*.tmp"))
+    for log in ("solve_chunk/sweep/published/0002.log", "merge_study/sweep.log", "report.log"):
+        assert (built / "logs" / log).exists()
+
+
+@pytest.mark.slow
+def test_chunk_dataset_contents(built):
+    with xr.open_dataset(built / "results" / "chunks" / "sweep" / "published" / "0002.nc") as ds:
+        assert dict(ds.sizes) == {"point": 5, "mode": 3}
+        assert list(ds.point.values) == [20, 21, 22, 23, 24]
+        assert set(ds.data_vars) == {"beta_bar", "B2", "C1", "C2", "C3"}
+        for name in list(ds.data_vars) + ["alpha_m2", "chi", "mode", "point"]:
+            assert ds[name].attrs["units"] and ds[name].attrs["long_name"]
+        assert ds.attrs["model"] == "published"
+        assert ds.attrs["fixed_chi"] == 1.0 and "fixed_alpha_m2" not in ds.attrs
+        assert ds.attrs["flexarm_version"]
+        assert float(ds.alpha_m2[-1]) == 5.0
+
+
+@pytest.mark.slow
+def test_merged_study_and_report(built):
+    with xr.open_dataset(built / "results" / "studies" / "table3.nc") as ds:
+        assert list(ds.model.values) == ["published", "consistent"]
+        assert dict(ds.sizes) == {"model": 2, "point": 6, "mode": 6}
+    with xr.open_dataset(built / "results" / "studies" / "sweep.nc") as ds:
+        assert ds.sizes["point"] == 25 and list(ds.point.values) == list(range(25))
+    html = (built / "results" / "report" / "index.html").read_text()
+    assert "<strong>36 of 36</strong> printed cells reproduced within 0.0001" in html
+    assert 'id="sweep"' in html and "A sweep" in html and "No printed table" in html
+    assert 'src="figures/table3.svg"' in html
+    assert (built / "results" / "report" / "figures" / "sweep.svg").exists()
+    assert str(built) not in html                      # no absolute paths in the result
+
+
+def planned_jobs(workdir):
+    """(rule, wildcards) of the jobs a dry run would execute."""
+    out = snakemake(workdir, "-n").stdout.splitlines()
+    jobs, rule = [], None
+    for line in out:
+        if line.startswith(("rule ", "localrule ")):
+            rule = line.split()[1].rstrip(":")
+        elif line.strip().startswith("wildcards:") and rule:
+            jobs.append((rule, line.split(":", 1)[1].strip()))
+        elif line.strip().startswith("jobid:") and rule in ("report", "all"):
+            jobs.append((rule, ""))
+    return jobs
+
+
+@pytest.mark.slow
+def test_rerun_is_noop(built):
+    assert planned_jobs(built) == []
+
+
+@pytest.mark.slow
+def test_interrupted_run_is_completed_by_a_rerun(tmp_path):
+    """Half the work done (as after an interrupted run): the rerun does exactly the rest."""
+    wd = make_workdir(tmp_path, SMALL)
+    part = snakemake(wd, "results/chunks/sweep/published/0000.nc")
+    assert part.returncode == 0
+    todo = planned_jobs(wd)
+    assert ("solve_chunk", "study=sweep, model=published, chunk=0000") not in todo
+    assert ("solve_chunk", "study=sweep, model=published, chunk=0001") in todo
+    assert snakemake(wd).returncode == 0
+    assert (wd / "results" / "report" / "index.html").exists()
+    assert planned_jobs(wd) == []
+
+
+@pytest.mark.slow
+def test_editing_one_study_reruns_only_that_study(built, tmp_path):
+    wd = tmp_path / "copy"
+    shutil.copytree(built, wd, symlinks=True)
+    cfg = yaml.safe_load((wd / "config" / "config.yaml").read_text())
+    cfg["studies"]["sweep"]["values"]["num"] = 26
+    (wd / "config" / "config.yaml").write_text(yaml.safe_dump(cfg))
+    jobs = planned_jobs(wd)
+    rules = {r for r, _ in jobs}
+    assert {"solve_chunk", "merge_study", "plot_study", "report"} <= rules
+    assert all("table3" not in w for _, w in jobs), jobs
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("path, value, message", [
+    (["studies", "sweep", "models"], ["published", "fancy"],
+     "config.studies.sweep.models[1]: value 'fancy' is not allowed; allowed: one of published, consistent"),
+    (["studies", "sweep", "values"], [], "config.studies.sweep.values: value [] is not allowed"),
+    (["studies", "sweep", "shape"], 1, "config.studies.sweep.shape: unknown key 'shape'"),
+    (["studies", "table3", "values"], [0.5, -2], "value -2.0 is not allowed for chi; allowed: > 0"),
+])
+def test_bad_config_stops_before_any_job(tmp_path, path, value, message):
+    cfg = yaml.safe_load(yaml.safe_dump(SMALL))
+    node = cfg
+    for part in path[:-1]:
+        node = node[part]
+    node[path[-1]] = value
+    wd = make_workdir(tmp_path, cfg)
+    res = snakemake(wd)
+    assert res.returncode != 0
+    assert message in res.stderr
+    assert not (wd / "results").exists()
