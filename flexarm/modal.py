@@ -142,44 +142,54 @@ def scaled_matrix(beta_bar, alpha_m1=1.0, alpha_m2=1.0, alpha_M=1.0, alpha_L=1.0
     Columns of K': (B1 - B2 combination) col1 - col2, col2 / cosh(beta_bar), col3,
     col4 + col5, col5 / cosh(delta beta_bar).  All entries are O(1) for any beta_bar.
     """
+    rows = _scaled_entries(beta_bar, alpha_m1, alpha_m2, alpha_M, alpha_L, chi, model)
+    shape = np.broadcast_shapes(*(np.shape(e) for row in rows for e in row))
+    return np.stack([np.stack([np.broadcast_to(e, shape) for e in row], -1) for row in rows], -2)
+
+
+def _scaled_entries(beta_bar, alpha_m1, alpha_m2, alpha_M, alpha_L, chi, model):
+    """Entries of K' as a 5x5 nested list of arrays (rows 1-2, columns 1-2 are 0).
+
+    Parameter groups are formed at the parameters' own shape and only the beta_bar-dependent
+    terms at the full broadcast shape (the scan calls this with a long beta_bar axis).
+    """
     _check_model(model)
-    bb, am1, am2, aM, aL, chi = np.broadcast_arrays(
-        *(np.asarray(v, dtype=float) for v in (beta_bar, alpha_m1, alpha_m2, alpha_M, alpha_L, chi))
-    )
+    bb = np.asarray(beta_bar, dtype=float)
+    am1, am2, aM, aL, chi = (np.asarray(v, dtype=float)
+                             for v in (alpha_m1, alpha_m2, alpha_M, alpha_L, chi))
     mu, delta = _groups(aM, aL, chi)
+    Sa = am1 + am2 + aM * aL
+    q = am2 * aL / aM
+    e1 = chi * mu**3
+    e3 = mu**3 if model == "published" else chi * mu**3
     s, c = np.sin(bb), np.cos(bb)
-    em = np.exp(-bb)                       # cosh - sinh
-    ich = 1.0 / np.cosh(bb)
-    th = np.tanh(bb)
+    em = np.exp(-bb)                      # cosh - sinh
+    em2 = em * em
+    ich = 2.0 * em / (1.0 + em2)          # 1 / cosh
+    th = (1.0 - em2) / (1.0 + em2)        # tanh
     x = delta * bb
     S, C = np.sin(x), np.cos(x)
     EM = np.exp(-x)
-    ICH = 1.0 / np.cosh(x)
-    TH = np.tanh(x)
-    Sa = am1 + am2 + aM * aL
-    q = am2 * aL / aM
-    r = 1.0 / (mu * bb) ** 2
-    t = aL / (mu * bb)
-    e1 = chi * mu**3
-    e3 = mu**3 if model == "published" else chi * mu**3
-    w = 1.0 / (aM * bb**2)
-    z = np.zeros_like(bb)
+    EM2 = EM * EM
+    ICH = 2.0 * EM / (1.0 + EM2)
+    TH = (1.0 - EM2) / (1.0 + EM2)
+    mub = mu * bb
+    r = 1.0 / (mub * mub)
+    t = aL / mub
+    w = 1.0 / (aM * bb * bb)
+    am2bb = am2 * bb
+    Sabb = Sa * bb
+    z = 0.0
     # col1' = col1 - col2, col2' = col2 / ch, col3' = col3, col4' = col4 + col5, col5' = col5 / CH
-    rows = [
-        [z, z, am2 * bb * S - e1 * C,
-         am2 * bb * (C - EM) + e1 * (S + EM),
-         am2 * bb * TH + e1],
+    return [
+        [z, z, am2bb * S - e1 * C, am2bb * (C - EM) + e1 * (S + EM), am2bb * TH + e1],
         [z, z, S, C + EM, -TH],
-        [Sa * bb * (s - c + em) - (c + s) - em,
-         Sa * bb * (c * ich - 1.0) + s * ich - th,
+        [Sabb * (s - c + em) - (c + s) - em, Sabb * (c * ich - 1.0) + s * ich - th,
          e3, -e3, -e3 * ICH],
-        [em - c - s, (s * ich + th), mu, mu, mu * ICH],
-        [(s - c - em) * w, (c * ich + 1.0) * w,
-         (q + r) * S - t * C,
-         (q + r) * C - (q - r) * EM + t * (S + EM) - 2 * r,
-         (q - r) * TH + t],
+        [em - c - s, s * ich + th, mu, mu, mu * ICH],
+        [(s - c - em) * w, (c * ich + 1.0) * w, (q + r) * S - t * C,
+         (q + r) * C - (q - r) * EM + t * (S + EM) - 2.0 * r, (q - r) * TH + t],
     ]
-    return np.stack([np.stack(np.broadcast_arrays(*row), -1) for row in rows], -2)
 
 
 def _unscale(vp, beta_bar, delta):
@@ -201,13 +211,29 @@ def frequency_function(beta_bar, alpha_m1=1.0, alpha_m2=1.0, alpha_M=1.0, alpha_
 
     Its positive zeros are the eigenvalues beta_bar_n (paper eq. 14).
     """
-    return np.linalg.det(scaled_matrix(beta_bar, alpha_m1, alpha_m2, alpha_M, alpha_L, chi,
-                                       model=model))
+    k = _scaled_entries(beta_bar, alpha_m1, alpha_m2, alpha_M, alpha_L, chi, model)
+    # Laplace expansion along rows 1-2, which vanish in columns 1-2:
+    # det = M(3,4) D(1,2,5) - M(3,5) D(1,2,4) + M(4,5) D(1,2,3), with M the 2x2 minors of
+    # rows 1-2 and D the 3x3 minors of rows 3-5 (1-based columns).
+    a, b = k[0], k[1]
+    c0, c1 = (k[2][0], k[3][0], k[4][0]), (k[2][1], k[3][1], k[4][1])
+    m01 = c0[1] * c1[2] - c0[2] * c1[1]
+    m02 = c0[0] * c1[2] - c0[2] * c1[0]
+    m12 = c0[0] * c1[1] - c0[1] * c1[0]
+
+    def d3(col):  # det of rows 3-5, columns (1, 2, col)
+        return k[2][col] * m01 - k[3][col] * m02 + k[4][col] * m12
+
+    return (
+        (a[2] * b[3] - a[3] * b[2]) * d3(4)
+        - (a[2] * b[4] - a[4] * b[2]) * d3(3)
+        + (a[3] * b[4] - a[4] * b[3]) * d3(2)
+    )
 
 
 def _scan_step(delta):
     """Scan step in beta_bar: a fixed fraction of the shorter half-wavelength of the links."""
-    return 0.06 / np.maximum(1.0, delta)
+    return 0.1 / np.maximum(1.0, delta)
 
 
 def eigenvalues(alpha_m1=1.0, alpha_m2=1.0, alpha_M=1.0, alpha_L=1.0, chi=1.0, *,
@@ -234,7 +260,7 @@ def eigenvalues(alpha_m1=1.0, alpha_m2=1.0, alpha_M=1.0, alpha_L=1.0, chi=1.0, *
     Notes
     -----
     Paper eq. (14), det K(beta_bar) = 0, solved for all points together: a sign scan of
-    :func:`frequency_function` (step 0.06 / max(1, delta)), with local minima of |f|
+    :func:`frequency_function` (step 0.1 / max(1, delta)), with local minima of |f|
     between sign changes re-scanned 64 times finer so that close pairs are not lost,
     then Chandrupatla's bracketing iteration to |bracket| < 1e-13.
     """
@@ -265,7 +291,7 @@ def _solve_flat(p, model, n_modes, roots):
     nfound = np.zeros(len(step), dtype=int)
     lo_b, hi_b, owner = [], [], []
     start = np.full(len(step), BETA_MIN)
-    block = 64                                  # scan intervals per pass
+    block = 24  # scan intervals per pass
     active = np.arange(len(step))
     while active.size:
         a = tuple(arg[active, None] for arg in args)

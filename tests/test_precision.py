@@ -1,0 +1,32 @@
+"""Roots against a 40-digit evaluation of the printed-form determinant (mpmath)."""
+
+import numpy as np
+import pytest
+
+from flexarm import modal
+
+pytest.importorskip("mpmath")
+from flexarm.reference import mp_frequency_function, mp_polish_root  # noqa: E402
+
+
+def test_mp_determinant_matches_float_determinant_where_float_is_safe():
+    p = dict(alpha_m1=0.3, alpha_m2=2.0, alpha_M=1.7, alpha_L=0.6, chi=0.8)
+    for model in modal.MODELS:
+        for bb in (0.3, 1.1, 2.5):
+            ref = float(mp_frequency_function(bb, *p.values(), model=model))
+            assert float(modal.frequency_function(bb, **p, model=model)) == pytest.approx(
+                ref, rel=1e-10)
+
+
+@pytest.mark.parametrize("model", modal.MODELS)
+def test_roots_within_1e_12_of_40_digit_roots(model):
+    rng = np.random.default_rng(11)
+    n = 12
+    P = dict(alpha_m1=rng.uniform(0, 20, n), alpha_m2=rng.uniform(0, 20, n),
+             alpha_M=rng.uniform(0.25, 4, n), alpha_L=rng.uniform(0.25, 4, n),
+             chi=rng.uniform(0.25, 4, n))
+    P["alpha_L"][0], P["alpha_M"][0], P["chi"][0] = 4.0, 4.0, 0.25     # delta = 8: steepest
+    roots = modal.eigenvalues(**P, model=model)
+    worst = max(abs(mp_polish_root(x, {k: v[i] for k, v in P.items()}, model) - x)
+                for i in range(n) for x in roots[i])
+    assert worst < 1e-12, worst
