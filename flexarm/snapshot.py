@@ -1,0 +1,532 @@
+"""Text snapshots of every reported number, for review in git and for :mod:`flexarm.diff`.
+
+A snapshot is a directory holding one CSV file per dataset (table or figure) and a
+``manifest.json`` that lists them.  It is written by the workflow beside the report; the
+accepted copy is committed under ``report/reference/``.
+
+File format
+-----------
+Each ``<dataset>.csv`` is a *long* (tidy) table, one row per cell::
+
+    alpha_L,chi,variable,value
+    0.5,1.0,beta_1,1.8751040687119611
+    0.5,2.0,beta_1,1.9020411023330316
+    1.0,1.0,beta_1,1.5061212355108416
+    1.0,2.0,beta_1,1.5555019371208202
+
+* The columns are the dataset's dimensions in alphabetical order, then ``variable``
+  then ``value``.  A dimension that a variable does not have is left empty (the
+  manifest records each variable's dimensions, so an empty field is never ambiguous).
+* A dimension with an index coordinate is written with the coordinate's value; one
+  without is written with its integer position.
+* Rows are grouped by variable (variables in alphabetical order; data variables and
+  non-index coordinates alike) and, inside a variable, follow the positions along the
+  dimensions in C order with the dimensions in alphabetical order.  The file therefore
+  depends neither on the order in which variables were inserted nor on the order of a
+  variable's own dimensions (a transposed array writes the same file).
+* Floats are written with :func:`repr`, the shortest text that reads back to the same
+  binary64 number (at most 17 significant digits), so every value round-trips exactly;
+  NaN is ``nan``, infinities ``inf`` / ``-inf``.  Integers are written as integers,
+  booleans as ``true`` / ``false``, complex numbers with ``repr`` (``(1+2j)``); strings,
+  dates and other objects with ``str``.
+* Attributes are not written (a change of ``history`` or of a provenance string is not
+  a change of results); ``units`` are recorded in the manifest.
+
+Why long rather than wide: a change of one number changes one line; a new grid point
+adds lines instead of rewriting a row header; variables with different dimensions
+(a table's cells and a figure's curves) share one layout; and the format needs no
+knowledge of the dataset, so any new table or figure dataset is covered with no code.
+
+``manifest.json`` (sorted keys, indent 2, trailing newline) holds ``format``,
+``format_version``, ``config_hash``, the ``tolerances`` to apply when diffing (or
+``null``) and, per dataset, its ``file``, ``sha256``, ``rows``, ``dims`` (sizes),
+``coords`` (how each dimension is written: a dtype kind or ``"position"``) and
+``variables`` (dims, dtype, role, units).
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import io
+import json
+import os
+import re
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+__all__ = [
+    "FORMAT",
+    "FORMAT_VERSION",
+    "MANIFEST",
+    "SnapshotError",
+    "SnapshotTable",
+    "file_sha256",
+    "format_value",
+    "parse_value",
+    "read_manifest",
+    "read_snapshot",
+    "snapshot_rows",
+    "write_snapshot",
+]
+
+#: Name recorded in every manifest, checked on reading.
+FORMAT = "flexarm-snapshot"
+#: Version of the file layout described in this module's docstring.
+FORMAT_VERSION = 1
+#: File name of the manifest inside a snapshot directory.
+MANIFEST = "manifest.json"
+
+#: Column names reserved for the long layout; no dimension may use them.
+_RESERVED = ("variable", "value")
+#: Dataset names become file names: keep them portable.
+_NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]*$")
+
+
+class SnapshotError(ValueError):
+    """A snapshot directory, its manifest or one of its files is unusable."""
+
+
+@dataclass(frozen=True)
+class SnapshotTable:
+    """One dataset of a snapshot, read back as a long table.
+
+    Attributes
+    ----------
+    name : str
+        Dataset name (the manifest key).
+    columns : tuple of str
+        Column names: the dimensions, then ``"variable"``, then ``"value"``.
+    rows : list of tuple
+        One tuple per cell, in file order, with values parsed back to Python objects
+        (``float``, ``int``, ``bool``, ``complex`` or ``str``); a dimension that the
+        row's variable does not have is ``None``.
+    dims : dict
+        Dimension sizes, as recorded in the manifest.
+    variables : dict
+        Per-variable metadata from the manifest (``dims``, ``dtype``, ``kind``,
+        ``role`` and, when known, ``units``).
+    """
+
+    name: str
+    columns: tuple[str, ...]
+    rows: list[tuple] = field(repr=False)
+    dims: dict[str, int] = field(default_factory=dict)
+    variables: dict[str, dict] = field(default_factory=dict)
+
+    @property
+    def dim_names(self) -> tuple[str, ...]:
+        """Dimension columns, in file order."""
+        return self.columns[:-2]
+
+    def records(self) -> list[dict[str, Any]]:
+        """Rows as dictionaries keyed by column name."""
+        return [dict(zip(self.columns, row)) for row in self.rows]
+
+
+# --------------------------------------------------------------------------- values
+
+
+def _kind(dtype: np.dtype) -> str:
+    """One-letter kind used in the manifest: f, i, b, c or s (text)."""
+    kind = np.dtype(dtype).kind
+    if kind in "fiubc":
+        return "i" if kind == "u" else kind
+    return "s"
+
+
+def format_value(value: Any, kind: str) -> str:
+    """Text of one cell, exact for numbers.
+
+    Parameters
+    ----------
+    value : scalar
+        The cell.
+    kind : {"f", "i", "b", "c", "s"}
+        Kind of the variable, as returned for its dtype.
+
+    Returns
+    -------
+    str
+        ``repr(float(value))`` for floats (``nan``, ``inf`` and ``-inf`` included),
+        the integer for integers, ``true``/``false`` for booleans, ``repr`` of the
+        complex number for complex values and ``str`` otherwise.
+    """
+    if kind == "f":
+        return repr(float(value))
+    if kind == "i":
+        return str(int(value))
+    if kind == "b":
+        return "true" if bool(value) else "false"
+    if kind == "c":
+        return repr(complex(value))
+    return str(value)
+
+
+def parse_value(text: str, kind: str) -> Any:
+    """Inverse of :func:`format_value`.
+
+    Raises
+    ------
+    ValueError
+        When ``text`` is not a valid value of ``kind``.
+    """
+    if kind == "f":
+        return float(text)
+    if kind == "i":
+        return int(text)
+    if kind == "b":
+        if text not in ("true", "false"):
+            raise ValueError(f"expected 'true' or 'false', got {text!r}")
+        return text == "true"
+    if kind == "c":
+        return complex(text)
+    return text
+
+
+# ---------------------------------------------------------------------- writing
+
+
+def _check_dataset(name: str, ds: xr.Dataset) -> None:
+    if not isinstance(name, str) or not _NAME_RE.match(name) or name == "manifest":
+        raise ValueError(
+            f"dataset name {name!r} cannot be a snapshot file name: use letters, digits,"
+            " '.', '_' or '-', starting with a letter or digit (and not 'manifest')"
+        )
+    if not isinstance(ds, xr.Dataset):
+        raise TypeError(f"dataset {name!r} is a {type(ds).__name__}, not an xarray.Dataset")
+    for dim in ds.dims:
+        if dim in _RESERVED:
+            raise ValueError(
+                f"dataset {name!r} has a dimension named {dim!r}, a column name reserved"
+                f" by the snapshot format ({', '.join(_RESERVED)}); rename it"
+            )
+        if not isinstance(dim, str):
+            raise TypeError(f"dataset {name!r}: dimension {dim!r} is not a string")
+
+
+def _snapshot_variables(ds: xr.Dataset) -> list[str]:
+    """Data variables and non-index coordinates, alphabetically."""
+    names = [str(v) for v in ds.data_vars]
+    names += [str(c) for c in ds.coords if c not in ds.dims]
+    return sorted(names)
+
+
+def _coord_columns(ds: xr.Dataset, dims: list[str]) -> tuple[dict[str, list[str]], dict]:
+    """Text of each dimension's positions, and how each dimension is written."""
+    texts, how = {}, {}
+    for dim in dims:
+        if dim in ds.coords:
+            values = ds[dim].values
+            kind = _kind(values.dtype)
+            texts[dim] = [format_value(v, kind) for v in values]
+            how[dim] = kind
+        else:
+            texts[dim] = [str(i) for i in range(ds.sizes[dim])]
+            how[dim] = "position"
+    return texts, how
+
+
+def snapshot_rows(ds: xr.Dataset) -> tuple[list[str], list[list[str]], dict]:
+    """Long-table rows of one dataset, as text, in the snapshot's order.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Any dataset; all data variables and non-index coordinates are written.
+
+    Returns
+    -------
+    columns : list of str
+        Header: the dimensions in alphabetical order, ``"variable"``, ``"value"``.
+    rows : list of list of str
+        One row per cell.
+    meta : dict
+        ``dims``, ``coords`` and ``variables`` entries for the manifest.
+    """
+    dims = sorted(str(d) for d in ds.dims)
+    coord_text, coord_how = _coord_columns(ds, dims)
+    rows: list[list[str]] = []
+    variables: dict[str, dict] = {}
+    for name in _snapshot_variables(ds):
+        var = ds[name].variable
+        var_dims = [d for d in dims if d in var.dims]  # canonical order
+        values = np.asarray(var.transpose(*var_dims).values)
+        kind = _kind(values.dtype)
+        entry: dict[str, Any] = {
+            "dims": var_dims,
+            "dtype": "str" if kind == "s" else str(values.dtype),
+            "kind": kind,
+            "role": "coordinate" if name in ds.coords else "data",
+        }
+        units = var.attrs.get("units")
+        if isinstance(units, str):
+            entry["units"] = units
+        variables[name] = entry
+        positions = [dims.index(d) for d in var_dims]
+        for index in np.ndindex(values.shape):
+            row = [""] * len(dims)
+            for axis, pos in enumerate(index):
+                row[positions[axis]] = coord_text[var_dims[axis]][pos]
+            row += [name, format_value(values[index], kind)]
+            rows.append(row)
+    meta = {
+        "dims": {d: int(ds.sizes[d]) for d in dims},
+        "coords": coord_how,
+        "variables": variables,
+    }
+    return dims + list(_RESERVED), rows, meta
+
+
+def _csv_text(columns: list[str], rows: list[list[str]]) -> str:
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n", quoting=csv.QUOTE_MINIMAL)
+    writer.writerow(columns)
+    writer.writerows(rows)
+    return buffer.getvalue()
+
+
+def _atomic_write(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` through a temporary file in the same directory."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(data)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def _json_text(obj: Any) -> str:
+    return json.dumps(obj, sort_keys=True, indent=2, ensure_ascii=False, allow_nan=False) + "\n"
+
+
+def file_sha256(path: str | os.PathLike) -> str:
+    """Hex sha256 of a file's bytes."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def write_snapshot(
+    datasets: dict[str, xr.Dataset],
+    outdir: str | os.PathLike,
+    *,
+    config_hash: str,
+    tolerances: dict | None = None,
+) -> Path:
+    """Write a snapshot of ``datasets`` into ``outdir``.
+
+    Parameters
+    ----------
+    datasets : dict of str to xarray.Dataset
+        One entry per table or figure; the key names the file (``<key>.csv``).
+    outdir : path
+        Snapshot directory, created if needed.  CSV files listed by a previous manifest
+        in it and not written again are removed; other files are left alone.
+    config_hash : str
+        Hash of the configuration that produced the datasets, recorded in the manifest.
+    tolerances : dict, optional
+        Tolerances to apply when this snapshot is diffed, in the layout read by
+        :func:`flexarm.diff.load_tolerances` (``default``, ``datasets``), recorded
+        as given.
+
+    Returns
+    -------
+    pathlib.Path
+        Path of the manifest.
+
+    Notes
+    -----
+    Every file is written to a temporary file in ``outdir`` and moved into place with
+    :func:`os.replace`; the manifest is written last, so a reader never sees a
+    manifest naming files that are not complete.  The output is a pure function of
+    the datasets' values, coordinates, dtypes and ``units`` attributes, the config
+    hash and the tolerances.
+    """
+    if not isinstance(config_hash, str):
+        raise TypeError(f"config_hash must be a str, got {type(config_hash).__name__}")
+    outdir = Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    for name, ds in datasets.items():
+        _check_dataset(name, ds)
+
+    previous: set[str] = set()
+    try:
+        old = json.loads((outdir / MANIFEST).read_text(encoding="utf-8"))
+        previous = {entry["file"] for entry in old.get("datasets", {}).values()}
+    except (OSError, ValueError, AttributeError, KeyError, TypeError):
+        pass
+
+    entries = {}
+    for name in sorted(datasets):
+        columns, rows, meta = snapshot_rows(datasets[name])
+        data = _csv_text(columns, rows).encode("utf-8")
+        filename = f"{name}.csv"
+        _atomic_write(outdir / filename, data)
+        entries[name] = {
+            "file": filename,
+            "sha256": hashlib.sha256(data).hexdigest(),
+            "rows": len(rows),
+            "columns": columns,
+            **meta,
+        }
+    manifest = {
+        "format": FORMAT,
+        "format_version": FORMAT_VERSION,
+        "config_hash": config_hash,
+        "tolerances": tolerances,
+        "datasets": entries,
+    }
+    try:
+        text = _json_text(manifest)
+    except ValueError as err:
+        raise ValueError(f"tolerances are not JSON-serialisable without NaN: {err}") from err
+    _atomic_write(outdir / MANIFEST, text.encode("utf-8"))
+
+    written = {entry["file"] for entry in entries.values()}
+    for stale in sorted(previous - written):
+        stale_path = outdir / stale
+        if stale_path.parent == outdir and stale_path.suffix == ".csv" and stale_path.exists():
+            stale_path.unlink()
+    return outdir / MANIFEST
+
+
+# ---------------------------------------------------------------------- reading
+
+
+def read_manifest(snapshot_dir: str | os.PathLike) -> dict:
+    """Read and check a snapshot's manifest.
+
+    Raises
+    ------
+    SnapshotError
+        When the directory or manifest is missing, the manifest is not JSON, or it
+        lacks the keys of the format.
+    """
+    snapshot_dir = Path(snapshot_dir)
+    if not snapshot_dir.is_dir():
+        raise SnapshotError(f"snapshot directory {snapshot_dir} does not exist")
+    path = snapshot_dir / MANIFEST
+    if not path.is_file():
+        raise SnapshotError(f"{path}: manifest missing (is {snapshot_dir} a snapshot?)")
+    try:
+        manifest = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise SnapshotError(f"{path}: manifest is not valid JSON: {err}") from err
+    if not isinstance(manifest, dict):
+        raise SnapshotError(f"{path}: manifest must be a JSON object")
+    if manifest.get("format") != FORMAT:
+        raise SnapshotError(f"{path}: 'format' is {manifest.get('format')!r}, expected {FORMAT!r}")
+    if manifest.get("format_version") != FORMAT_VERSION:
+        raise SnapshotError(
+            f"{path}: 'format_version' is {manifest.get('format_version')!r}; this flexarm"
+            f" reads version {FORMAT_VERSION}"
+        )
+    datasets = manifest.get("datasets")
+    if not isinstance(datasets, dict):
+        raise SnapshotError(f"{path}: 'datasets' must be an object")
+    for name, entry in datasets.items():
+        if not isinstance(entry, dict):
+            raise SnapshotError(f"{path}: datasets.{name} must be an object")
+        for key in ("file", "sha256", "columns", "variables"):
+            if key not in entry:
+                raise SnapshotError(f"{path}: datasets.{name} lacks {key!r}")
+        file = entry["file"]
+        if not isinstance(file, str) or Path(file).name != file:
+            raise SnapshotError(f"{path}: datasets.{name}.file {file!r} is not a file name")
+    return manifest
+
+
+def _read_table(snapshot_dir: Path, name: str, entry: dict) -> SnapshotTable:
+    path = snapshot_dir / entry["file"]
+    if not path.is_file():
+        raise SnapshotError(f"{path}: file of dataset {name!r} listed in the manifest is missing")
+    data = path.read_bytes()
+    digest = hashlib.sha256(data).hexdigest()
+    if digest != entry["sha256"]:
+        raise SnapshotError(
+            f"{path}: sha256 {digest} does not match the manifest ({entry['sha256']});"
+            " the file was changed after the snapshot was written"
+        )
+    try:
+        lines = list(csv.reader(io.StringIO(data.decode("utf-8"), newline="")))
+    except (UnicodeDecodeError, csv.Error) as err:
+        raise SnapshotError(f"{path}: not a readable CSV file: {err}") from err
+    columns = tuple(entry["columns"])
+    if not lines or tuple(lines[0]) != columns:
+        got = lines[0] if lines else "nothing"
+        raise SnapshotError(f"{path}: header is {got}, the manifest says {list(columns)}")
+    dims = list(columns[:-2])
+    coord_kinds = entry.get("coords", {})
+    variables = entry["variables"]
+    rows = []
+    coord_cache: dict[str, dict[str, Any]] = {dim: {} for dim in dims}
+    for lineno, line in enumerate(lines[1:], start=2):
+        if len(line) != len(columns):
+            raise SnapshotError(f"{path}:{lineno}: {len(line)} fields, expected {len(columns)}")
+        variable = line[-2]
+        meta = variables.get(variable)
+        if meta is None:
+            raise SnapshotError(f"{path}:{lineno}: variable {variable!r} is not in the manifest")
+        try:
+            parsed: list[Any] = []
+            for dim, text in zip(dims, line[:-2]):
+                if dim not in meta["dims"]:
+                    if text:
+                        raise ValueError(f"variable {variable!r} has no dimension {dim!r}")
+                    parsed.append(None)
+                    continue
+                seen = coord_cache[dim]
+                if text not in seen:
+                    how = coord_kinds.get(dim, "s")
+                    seen[text] = parse_value(text, "i" if how == "position" else how)
+                parsed.append(seen[text])
+            parsed += [variable, parse_value(line[-1], meta["kind"])]
+        except (ValueError, KeyError, TypeError) as err:
+            raise SnapshotError(f"{path}:{lineno}: cannot parse {line}: {err}") from err
+        rows.append(tuple(parsed))
+    if "rows" in entry and entry["rows"] != len(rows):
+        raise SnapshotError(f"{path}: {len(rows)} rows, the manifest says {entry['rows']}")
+    return SnapshotTable(
+        name=name,
+        columns=columns,
+        rows=rows,
+        dims=dict(entry.get("dims", {})),
+        variables=dict(variables),
+    )
+
+
+def read_snapshot(snapshot_dir: str | os.PathLike) -> dict[str, SnapshotTable]:
+    """Read every dataset of a snapshot, checking the manifest's hashes.
+
+    Parameters
+    ----------
+    snapshot_dir : path
+        Directory written by :func:`write_snapshot`.
+
+    Returns
+    -------
+    dict of str to SnapshotTable
+        One long table per dataset, keyed by dataset name in alphabetical order.
+
+    Raises
+    ------
+    SnapshotError
+        With a message naming the file (and line) when the directory, the manifest or
+        a dataset file is missing, unreadable, or does not match the manifest.
+    """
+    snapshot_dir = Path(snapshot_dir)
+    manifest = read_manifest(snapshot_dir)
+    return {
+        name: _read_table(snapshot_dir, name, manifest["datasets"][name])
+        for name in sorted(manifest["datasets"])
+    }
