@@ -1,0 +1,77 @@
+"""Benchmark the workflow: cold run, no-op rerun, and a one-study edit.
+
+Runs in a temporary clone of this repository (committed state), with the snakemake of this
+interpreter's environment. Targets on the 2-core machine: cold run <= 30 s, no-op <= 3 s;
+an edit of one study's grid reruns only that study's jobs and the report.
+
+    python benchmarks/bench_workflow.py [--keep]
+"""
+
+import argparse
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parent.parent
+SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
+
+
+def run(wd, *args):
+    t0 = time.perf_counter()
+    res = subprocess.run([SNAKEMAKE, "--cores", "2", *args], cwd=wd, capture_output=True,
+                         text=True)
+    dt = time.perf_counter() - t0
+    if res.returncode != 0:
+        sys.exit(f"snakemake {' '.join(args)} failed:\n{res.stderr[-3000:]}")
+    return dt, res.stdout + res.stderr
+
+
+def planned(wd):
+    _, out = run(wd, "-n")
+    jobs, rule = [], None
+    for line in out.splitlines():
+        if line.startswith(("rule ", "localrule ")):
+            rule = line.split()[1].rstrip(":")
+            if rule in ("report", "all", "snapshot", "diff"):
+                jobs.append((rule, ""))
+        elif line.strip().startswith("wildcards:") and rule:
+            jobs.append((rule, line.split(":", 1)[1].strip()))
+    return jobs
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--keep", action="store_true", help="keep the temporary clone")
+    args = ap.parse_args()
+    tmp = Path(tempfile.mkdtemp(prefix="flexarm-bench-"))
+    wd = tmp / "repo"
+    subprocess.run(["git", "clone", "-q", str(ROOT), str(wd)], check=True)
+    cold, _ = run(wd)
+    noop, _ = run(wd)
+    cfg_path = wd / "config" / "config.yaml"
+    cfg = yaml.safe_load(cfg_path.read_text())
+    cfg["studies"]["table1"]["values"].append(25)
+    cfg_path.write_text(yaml.safe_dump(cfg, sort_keys=False))
+    jobs = planned(wd)
+    edit, _ = run(wd)
+    studies = sorted({w.split(",")[0] for _, w in jobs if w.startswith("study=")})
+    print(f"cold run (all studies + report):  {cold:6.1f} s   (target <= 30 s)")
+    print(f"no-op rerun:                      {noop:6.1f} s   (target <= 3 s)")
+    print(f"after editing table1's grid:      {edit:6.1f} s   jobs rerun: {len(jobs)}")
+    for rule, w in jobs:
+        print(f"    {rule:14s} {w}")
+    print(f"studies touched by the edit: {', '.join(studies)}  "
+          f"({'only table1' if studies == ['study=table1'] else 'MORE THAN table1'})")
+    if args.keep:
+        print(f"kept {wd}")
+    else:
+        shutil.rmtree(tmp)
+
+
+if __name__ == "__main__":
+    main()
