@@ -63,12 +63,34 @@ def _build_parser():
     p.add_argument("--modes", type=int, default=6, metavar="N", help="number of roots (default 6)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=_cmd_eigen)
+    # Listed for --help; parsed by their own modules (see _DELEGATED).
+    sub.add_parser("diff", help="compare two result snapshots cell by cell (flexarm diff -h)",
+                   add_help=False)
+    sub.add_parser("accept", help="make a snapshot the accepted reference (flexarm accept -h)",
+                   add_help=False)
     return parser
+
+
+def _diff(argv):
+    from flexarm.diff import main_diff
+
+    return main_diff(argv)
+
+
+def _accept(argv):
+    from flexarm.diff import main_accept
+
+    return main_accept(argv)
+
+
+_DELEGATED = {"diff": _diff, "accept": _accept}
 
 
 def main(argv=None):
     """Entry point of the ``flexarm`` console script; returns the exit status."""
     argv = sys.argv[1:] if argv is None else list(argv)
+    if argv and argv[0] in _DELEGATED:
+        return _DELEGATED[argv[0]](argv[1:])
     parser = _build_parser()
     args = parser.parse_args(argv)
     try:

@@ -158,6 +158,12 @@ def check(config, schema=None, *, published=None):
         raise _schema_error(err)
     cfg = copy.deepcopy(config)
     _fill_defaults(cfg, schema, schema)
+    from flexarm.diff import validate_tolerances  # noqa: PLC0415 - heavy import, only here
+
+    try:
+        validate_tolerances(cfg["tolerances"])
+    except ValueError as exc:
+        raise ConfigError(f"config.{exc}") from None
     for name, study in cfg["studies"].items():
         base = f"config.studies.{name}"
         for p, v in study["fixed"].items():

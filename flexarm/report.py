@@ -18,7 +18,7 @@ import numpy as np
 import flexarm
 
 __all__ = ["provenance", "study_context", "errata_context", "plot_study", "render",
-           "SCIENTIFIC_PACKAGES"]
+           "SCIENTIFIC_PACKAGES", "changes_context"]
 
 SCIENTIFIC_PACKAGES = ("numpy", "scipy", "xarray", "netCDF4", "matplotlib", "jinja2", "PyYAML",
                        "snakemake")
@@ -210,13 +210,25 @@ def plot_study(ds, study_cfg, out_path, cmp=None):
     os.replace(tmp, out_path)
 
 
-def render(context, template_dir, out_path):
-    """Render ``index.html.j2`` from ``template_dir`` with ``context`` into ``out_path``."""
+def changes_context(json_path, fragment_path):
+    """Summary of the diff against the reference, for the report's pages."""
+    import json
+
+    data = json.loads(Path(json_path).read_text())
+    if data.get("reference") is None:
+        return {"reference": None, "summary": "no reference snapshot committed", "ok": True,
+                "html": Path(fragment_path).read_text()}
+    return {"reference": data["reference"], "summary": data.get("summary", ""),
+            "ok": bool(data.get("ok")), "html": Path(fragment_path).read_text()}
+
+
+def render(context, template_dir, out_path, template="index.html.j2"):
+    """Render ``template`` from ``template_dir`` with ``context`` into ``out_path``."""
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(template_dir)),
                              autoescape=jinja2.select_autoescape(["html", "j2"]),
                              undefined=jinja2.StrictUndefined, trim_blocks=True,
                              lstrip_blocks=True)
-    html = env.get_template("index.html.j2").render(**context)
+    html = env.get_template(template).render(**context)
     out_path = Path(out_path)
     out_path.parent.mkdir(parents=True, exist_ok=True)
     tmp = out_path.with_name(out_path.name + ".tmp")

@@ -150,3 +150,59 @@ def test_bad_config_stops_before_any_job(tmp_path, path, value, message):
     assert res.returncode != 0
     assert message in res.stderr
     assert not (wd / "results").exists()
+
+
+def strip_provenance(html):
+    start = html.index("<!-- provenance: begin")
+    end = html.index("<!-- provenance: end -->")
+    return html[:start] + html[end:]
+
+
+@pytest.mark.slow
+def test_two_clean_runs_give_identical_outputs(built, tmp_path):
+    """Snapshot files and SVG figures byte-identical; HTML identical outside provenance."""
+    wd = make_workdir(tmp_path, SMALL)
+    assert snakemake(wd).returncode == 0
+    for sub in ("snapshot", "report/figures"):
+        a = sorted(p.name for p in (built / "results" / sub).iterdir())
+        b = sorted(p.name for p in (wd / "results" / sub).iterdir())
+        assert a == b and a
+        for name in a:
+            assert (built / "results" / sub / name).read_bytes() == \
+                (wd / "results" / sub / name).read_bytes(), f"{sub}/{name} differs"
+    for page in ("index.html", "changes.html"):
+        a = (built / "results" / "report" / page).read_text()
+        b = (wd / "results" / "report" / page).read_text()
+        assert strip_provenance(a) == strip_provenance(b) if page == "index.html" else a == b
+
+
+@pytest.mark.slow
+def test_changes_page_against_a_reference(built, tmp_path):
+    wd = tmp_path / "copy"
+    shutil.copytree(built, wd, symlinks=True)
+    page = (wd / "results" / "report" / "changes.html").read_text()
+    assert "No reference snapshot" in page
+    # accept this run as the reference, perturb one reference cell, rebuild the page
+    flexarm = str(Path(sys.executable).parent / "flexarm")
+    ref = wd / "report" / "reference"
+    res = subprocess.run([flexarm, "accept", "--from", "results/snapshot", "--to", str(ref)],
+                         cwd=wd, capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    assert snakemake(wd, "diff").returncode == 0
+    csv = ref / "table.table3.csv"
+    lines = csv.read_text().splitlines()
+    i = next(k for k, line in enumerate(lines) if ",computed," in line)
+    parts = lines[i].split(",")
+    parts[-1] = repr(float(parts[-1]) + 1e-6)
+    lines[i] = ",".join(parts)
+    csv.write_text("\n".join(lines) + "\n")
+    res = subprocess.run([flexarm, "diff", str(ref), "results/snapshot"], cwd=wd,
+                         capture_output=True, text=True)
+    assert res.returncode == 2 and "sha256" in res.stderr        # edited by hand: detected
+    res = subprocess.run([flexarm, "accept", "--from", "results/snapshot", "--to", str(ref)],
+                         cwd=wd, capture_output=True, text=True)
+    assert res.returncode == 0
+    assert snakemake(wd, "diff").returncode == 0
+    assert snakemake(wd, "--forcerun", "diff_reference").returncode == 0
+    page = (wd / "results" / "report" / "changes.html").read_text()
+    assert "diff-pass" in page and "within tolerance" in page

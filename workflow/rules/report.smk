@@ -33,9 +33,12 @@ rule report:
         tables=[f"results/tables/{s}.nc" for s in STUDIES if CFG["studies"][s]["published"]],
         figures=expand("results/report/figures/{study}.svg", study=STUDIES),
         errata=CFG["errata"],
+        changes="results/report/changes.json",
+        changes_fragment="results/report/changes_fragment.html",
         templates=sorted(str(p) for p in Path(workflow.basedir, "report", "templates").glob("*")),
     output:
-        "results/report/index.html",
+        index="results/report/index.html",
+        changes="results/report/changes.html",
     params:
         cfg=CFG,
         config_hash=CONFIG_HASH,

@@ -29,6 +29,42 @@ properties:
     type: string
     minLength: 1
     default: data/errata.yaml
+  reference:
+    description: >-
+      The accepted snapshot of the results, diffed against every run ("Changes against the
+      reference" in the report; `flexarm accept` rewrites it).
+    type: string
+    minLength: 1
+    default: report/reference
+  tolerances:
+    description: >-
+      Tolerances of `flexarm diff` against the reference: |new - old| <= atol + rtol |old|.
+      `default` applies everywhere; `datasets` overrides per dataset (e.g. study.table1) and
+      per variable.
+    type: object
+    additionalProperties: false
+    default: {default: {atol: 1.0e-9, rtol: 1.0e-9}}
+    properties:
+      default:
+        description: Tolerances of every dataset without its own.
+        type: object
+        additionalProperties: false
+        default: {atol: 1.0e-9, rtol: 1.0e-9}
+        properties:
+          atol:
+            description: Absolute tolerance.
+            type: number
+            minimum: 0
+            default: 1.0e-9
+          rtol:
+            description: Relative tolerance.
+            type: number
+            minimum: 0
+            default: 1.0e-9
+      datasets:
+        description: "Per-dataset tolerances: {name: {atol, rtol, variables: {name: {atol, rtol}}}}."
+        type: object
+        default: {}
   studies:
     description: >-
       Eigenvalue studies, one table each in the report. Keys are study names (letters,

@@ -5,7 +5,7 @@ from pathlib import Path
 import xarray as xr
 
 from flexarm.compare import load_errata, summary_counts
-from flexarm.report import errata_context, provenance, render, study_context
+from flexarm.report import changes_context, errata_context, provenance, render, study_context
 from flexarm.workflow import logged
 
 
@@ -17,7 +17,7 @@ def _open(path):
 with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
     sm = snakemake  # noqa: F821
     cfg = sm.params.cfg
-    out = Path(sm.output[0])
+    out = Path(sm.output.index)
     names = sorted(cfg["studies"])
     studies = {n: {"cfg": cfg["studies"][n], "ds": _open(p)} for n, p in zip(names, sm.input.studies)}
     comparisons = {Path(p).stem: _open(p) for p in sm.input.tables}
@@ -35,6 +35,8 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
         "errata": errata_context(load_errata(sm.input.errata), studies, comparisons,
                                  cfg["tolerance"]),
         "provenance": provenance(sm.params.config_hash),
+        "changes": changes_context(sm.input.changes, sm.input.changes_fragment),
     }
     render(context, sm.params.template_dir, out)
+    render(context, sm.params.template_dir, sm.output.changes, template="changes.html.j2")
     log(f"{hit} of {total} printed cells reproduced within {cfg['tolerance']:g} -> {out}")

@@ -1,0 +1,53 @@
+# A text snapshot of every reported number, and its diff against the accepted reference.
+
+
+localrules:
+    snapshot,
+    diff_reference,
+    diff,
+
+
+def snapshot_inputs():
+    """Every dataset behind a table or figure of the report, by snapshot name."""
+    out = {f"study.{s}": f"results/studies/{s}.nc" for s in STUDIES}
+    out.update(
+        {f"table.{s}": f"results/tables/{s}.nc" for s in STUDIES if CFG["studies"][s]["published"]}
+    )
+    return out
+
+
+rule snapshot:
+    input:
+        **snapshot_inputs(),
+    output:
+        directory("results/snapshot"),
+    params:
+        config_hash=CONFIG_HASH,
+        tolerances=CFG["tolerances"],
+    log:
+        "logs/snapshot.log",
+    script:
+        "../scripts/write_snapshot.py"
+
+
+rule diff_reference:
+    input:
+        snapshot="results/snapshot",
+        reference=[CFG["reference"]] if Path(CFG["reference"], "manifest.json").exists() else [],
+    output:
+        json="results/report/changes.json",
+        fragment="results/report/changes_fragment.html",
+    log:
+        "logs/diff_reference.log",
+    script:
+        "../scripts/diff_reference.py"
+
+
+rule diff:
+    """`snakemake diff`: print the per-cell diff against the reference (fails if moved)."""
+    input:
+        snapshot="results/snapshot",
+    params:
+        reference=CFG["reference"],
+    script:
+        "../scripts/diff.py"

@@ -1,0 +1,16 @@
+"""Write the snapshot of every reported dataset (Snakemake script)."""
+
+import xarray as xr
+
+from flexarm.snapshot import write_snapshot
+from flexarm.workflow import logged
+
+with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
+    sm = snakemake  # noqa: F821
+    datasets = {}
+    for name, path in sm.input.items():
+        with xr.open_dataset(path) as ds:
+            datasets[name] = ds.load()
+    manifest = write_snapshot(datasets, sm.output[0], config_hash=sm.params.config_hash,
+                              tolerances=sm.params.tolerances)
+    log(f"{len(datasets)} datasets -> {manifest}")
