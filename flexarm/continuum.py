@@ -1,0 +1,593 @@
+"""The standard continuum model of the two-link arm, solved exactly.
+
+A third model beside the paper's two variants (``flexarm.modal``): two collinear
+Euler-Bernoulli beams rigidly joined and clamped at the base, a point mass ``m1`` (with
+optional rotary inertia ``J1``) at the joint and a point mass ``m2`` (optional ``J2``) at
+the tip; no gravity, no rotation.  Unlike the paper's model (SPEC section 3), link 2 is
+driven by the *absolute* acceleration of its points (joint translation included) and its
+mass is not lumped into the joint shear.
+
+Nondimensional parameters are the paper's (eq. 12), all ``[-]``: ``alpha_m1``,
+``alpha_m2``, ``alpha_M``, ``alpha_L``, ``chi``, plus
+
+``j1``  joint rotary inertia  J1 / (rho1 A1 L1^3)
+``j2``  tip rotary inertia    J2 / (rho1 A1 L1^3)
+
+and ``beta_bar = beta L1`` with ``beta^4 = rho1 A1 Omega^2 / (E1 I1)``.
+
+Method
+------
+Everything is written in units with ``E1 I1 = rho1 A1 = L1 = 1``, so that
+``Omega^2 = beta_bar^4``.  Each beam is one exact member whose dynamic stiffness matrix
+(end DOFs ``w, w'`` at both ends, ``lambda = beta_i L_i``) is
+
+    D = (EI/L^3) [[F11,   L F12,   F13,    L F14 ],
+                  [L F12, L^2 F22, -L F14, L^2 F24],
+                  [F13,   -L F14,  F11,    -L F12],
+                  [L F14, L^2 F24, -L F12, L^2 F22]]
+
+    F11 = l^3 (s C + c S)/Delta   F12 = l^2 s S/Delta     F13 = -l^3 (s + S)/Delta
+    F14 = l^2 (C - c)/Delta       F22 = l (s C - c S)/Delta   F24 = l (S - s)/Delta
+    Delta = 1 - c C
+
+(``s, c, S, C`` = sin, cos, sinh, cosh of ``lambda``; it tends to the Hermite stiffness
+``[12, 6L, -12, 6L; ...]`` as ``lambda -> 0``).  The lumped masses subtract
+``Omega^2 [[m, 0], [0, J]]`` at their node.  The global matrix ``K(beta_bar)`` (4x4:
+joint ``w, w'``, tip ``w, w'``) is singular at the natural frequencies.
+
+Roots are counted with the Wittrick-Williams algorithm: the number of natural
+frequencies below a trial ``beta_bar`` is
+
+    N(beta_bar) = sum_members J0(lambda_i) + s{K(beta_bar)}
+
+with ``J0`` the number of clamped-clamped frequencies of a member below the trial value
+(roots of ``cos l cosh l = 1``; ``J0 = i - (1 - (-1)^i sgn(Delta))/2``,
+``i = floor(lambda/pi)``) and ``s{K}`` the number of negative pivots of the Gaussian
+elimination (no row interchange) of ``K``.  Bisection on ``N`` isolates each root in a
+bracket holding exactly one; Chandrupatla's method (``scipy.optimize.elementwise``)
+polishes it on the pole-free function
+
+    f(beta_bar) = det K(beta_bar) * prod_i Delta(lambda_i) (1 + lambda_i^-4) / cosh(lambda_i),
+
+whose factor is positive except at the members' clamped-clamped frequencies, where it
+cancels the simple poles of ``det K``.  Small ``lambda`` (< 1) uses exact Taylor series
+(no cancellation), larger ``lambda`` the forms divided by ``cosh``.
+
+References
+----------
+W. H. Wittrick and F. W. Williams, "A general algorithm for computing natural
+frequencies of elastic structures", Q. J. Mech. Appl. Math. 24 (1971) 263-284.
+F. W. Williams and W. H. Wittrick, "An automatic computational procedure for
+calculating natural frequencies of skeletal structures", Int. J. Mech. Sci. 12 (1970)
+781-791 (the member count ``J0``).
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from math import factorial
+
+import numpy as np
+from scipy.optimize import elementwise
+
+from flexarm import modal
+
+__all__ = [
+    "member_functions",
+    "clamped_clamped_count",
+    "sign_count",
+    "dynamic_stiffness",
+    "root_count",
+    "frequency_function",
+    "eigenvalues",
+    "cantilever_eigenvalues",
+    "cantilever_root_count",
+    "difference_from_paper_model",
+]
+
+#: Below this member parameter lambda = beta L the dynamic-stiffness functions are
+#: evaluated from their Taylor series.
+_SERIES_BELOW = 1.0
+_SERIES_DEGREE = 48
+_XATOL = 1e-13
+
+
+# --------------------------------------------------------------------------- series
+def _taylor(kind):
+    """Exact Taylor coefficients (degree <= _SERIES_DEGREE) of sin, cos, sinh, cosh."""
+    out = [Fraction(0)] * (_SERIES_DEGREE + 1)
+    for n in range(_SERIES_DEGREE + 1):
+        odd = n % 2 == 1
+        if kind in ("sin", "sinh") and odd:
+            sign = (-1) ** ((n - 1) // 2) if kind == "sin" else 1
+            out[n] = Fraction(sign, factorial(n))
+        if kind in ("cos", "cosh") and not odd:
+            sign = (-1) ** (n // 2) if kind == "cos" else 1
+            out[n] = Fraction(sign, factorial(n))
+    return out
+
+
+def _mul(a, b):
+    out = [Fraction(0)] * (_SERIES_DEGREE + 1)
+    for i, ai in enumerate(a):
+        if ai:
+            for j in range(_SERIES_DEGREE + 1 - i):
+                out[i + j] += ai * b[j]
+    return out
+
+
+def _add(a, b, sign=1):
+    return [x + sign * y for x, y in zip(a, b)]
+
+
+def _shift(a, power):
+    """Coefficients of a(l) / l^power (a's lower coefficients must vanish)."""
+    assert all(x == 0 for x in a[:power])
+    return np.array([float(x) for x in a[power:]])
+
+
+def _build_series():
+    s, c, sh, ch = (_taylor(k) for k in ("sin", "cos", "sinh", "cosh"))
+    one = [Fraction(1)] + [Fraction(0)] * _SERIES_DEGREE
+    delta = _add(one, _mul(c, ch), -1)
+    nums = {
+        "F11": (_add(_mul(s, ch), _mul(c, sh)), 1, 3),
+        "F12": (_mul(s, sh), 2, 2),
+        "F13": ([-x for x in _add(s, sh)], 1, 3),
+        "F14": (_add(ch, c, -1), 2, 2),
+        "F22": (_add(_mul(s, ch), _mul(c, sh), -1), 3, 1),
+        "F24": (_add(sh, s, -1), 3, 1),
+    }
+    # F = l^k num / delta, num = l^p n(l), delta = l^4 d(l): F = l^(k + p - 4) n / d, k+p = 4.
+    out = {name: _shift(num, p) for name, (num, p, k) in nums.items()}
+    out["d"] = _shift(delta, 4)
+    return out
+
+
+_SERIES = _build_series()
+
+
+def _poly(coef, x):
+    """Horner evaluation of sum coef[k] x^k."""
+    acc = np.zeros_like(x)
+    for a in coef[::-1]:
+        acc = acc * x + a
+    return acc
+
+
+# --------------------------------------------------------------------------- member
+def member_functions(lam):
+    """Dynamic-stiffness functions F11, F12, F13, F14, F22, F24 of a unit member.
+
+    Parameters
+    ----------
+    lam : array_like
+        Member frequency parameter lambda = beta L [-], >= 0.
+
+    Returns
+    -------
+    dict of ndarray
+        ``F11 ... F24`` (see the module docstring; ``D = (EI/L^3) [...]``) [-] and
+        ``"clamped"``, a positive multiple of ``Delta = 1 - cos(l) cosh(l)``:
+        ``Delta (1 + l^-4) / cosh(l)``, continuous in ``l``, zero at the
+        clamped-clamped frequencies.
+
+    Notes
+    -----
+    For ``l < 1`` from exact Taylor series (``Delta = l^4 d(l)``), otherwise from the
+    forms divided by ``cosh l`` so that no entry overflows.
+    """
+    lam = np.asarray(lam, dtype=float)
+    small = lam < _SERIES_BELOW
+    out = {}
+    ls = np.where(small, lam, 0.0)
+    d = _poly(_SERIES["d"], ls)
+    ll = np.where(small, 1.0, lam)
+    s, c = np.sin(ll), np.cos(ll)
+    th, sech = np.tanh(ll), 1.0 / np.cosh(ll)
+    dl = sech - c  # Delta / cosh
+    large = {
+        "F11": ll**3 * (s + c * th) / dl,
+        "F12": ll**2 * s * th / dl,
+        "F13": -(ll**3) * (s * sech + th) / dl,
+        "F14": ll**2 * (1.0 - c * sech) / dl,
+        "F22": ll * (s - c * th) / dl,
+        "F24": ll * (th - s * sech) / dl,
+    }
+    for name, val in large.items():
+        out[name] = np.where(small, _poly(_SERIES[name], ls) / d, val)
+    out["clamped"] = np.where(small, d * (1.0 + ls**4) / np.cosh(ls), dl * (1.0 + ll**-4.0))
+    return out
+
+
+def clamped_clamped_count(lam):
+    """Number J0 of clamped-clamped natural frequencies of a member below ``lam``.
+
+    Parameters
+    ----------
+    lam : array_like
+        Member frequency parameter lambda = beta L [-], >= 0.
+
+    Returns
+    -------
+    ndarray of int
+        Count of roots of ``cos(l) cosh(l) = 1`` in ``(0, lam)``:
+        ``i - (1 - (-1)^i sgn(Delta)) / 2`` with ``i = floor(lam / pi)``
+        (Williams & Wittrick 1970).
+    """
+    lam = np.asarray(lam, dtype=float)
+    i = np.floor(lam / np.pi).astype(int)
+    sgn = np.where(member_functions(lam)["clamped"] > 0, 1, -1)
+    parity = np.where(i % 2 == 0, 1, -1)
+    return i - (1 - parity * sgn) // 2
+
+
+def sign_count(matrix):
+    """Number of negative pivots of Gaussian elimination without row interchanges.
+
+    Parameters
+    ----------
+    matrix : array_like
+        Symmetric matrices, shape ``(..., n, n)``.
+
+    Returns
+    -------
+    ndarray of int
+        The sign count ``s{K}`` of the Wittrick-Williams algorithm; by Sylvester's law
+        of inertia it equals the number of negative eigenvalues.  An exactly zero pivot
+        (a set of measure zero) is counted as positive.
+    """
+    a = np.array(matrix, dtype=float, copy=True)
+    n = a.shape[-1]
+    count = np.zeros(a.shape[:-2], dtype=int)
+    tiny = np.finfo(float).tiny
+    for k in range(n):
+        p = a[..., k, k]
+        count += p < 0
+        if k + 1 < n:
+            p = np.where(p == 0, tiny, p)
+            a[..., k + 1 :, k + 1 :] -= (
+                a[..., k + 1 :, k, None] * a[..., None, k, k + 1 :] / p[..., None, None]
+            )
+    return count
+
+
+# --------------------------------------------------------------------------- chain
+# A chain is a tuple of arrays (..., n_members): flexural rigidity EI, mass per length
+# rhoA, length L (all relative to member 1), and node lumps at the far end of each
+# member: mass, static moment (first moment of mass about the node, body towards +x),
+# rotary inertia (about the node).  Units: E1 I1 = rho1 A1 = L1 = 1.
+_FIELDS = ("EI", "rhoA", "L", "mass", "moment", "inertia")
+
+
+def _chain_lambda(beta_bar, chain):
+    EI, rhoA, L = chain[:3]
+    return beta_bar[..., None] * (rhoA / EI) ** 0.25 * L
+
+
+def _chain_matrix(beta_bar, chain):
+    """Global dynamic stiffness (..., 2n, 2n) and member functions of a clamped chain."""
+    beta_bar = np.asarray(beta_bar, dtype=float)
+    chain = np.broadcast_arrays(*chain)
+    shape = np.broadcast_shapes(beta_bar.shape, chain[0].shape[:-1])
+    beta_bar = np.broadcast_to(beta_bar, shape)
+    chain = [np.broadcast_to(a, shape + a.shape[-1:]) for a in chain]
+    EI, rhoA, L, mass, moment, inertia = chain
+    n = EI.shape[-1]
+    lam = _chain_lambda(beta_bar, chain)
+    F = member_functions(lam)
+    K = np.zeros(shape + (2 * n, 2 * n))
+    for i in range(n):
+        e, l = EI[..., i], L[..., i]
+        k = e / l**3
+        f11, f12, f13, f14, f22, f24 = (
+            F[name][..., i] for name in ("F11", "F12", "F13", "F14", "F22", "F24")
+        )
+        D = (
+            np.stack(
+                [
+                    np.stack([f11, l * f12, f13, l * f14], -1),
+                    np.stack([l * f12, l**2 * f22, -l * f14, l**2 * f24], -1),
+                    np.stack([f13, -l * f14, f11, -l * f12], -1),
+                    np.stack([l * f14, l**2 * f24, -l * f12, l**2 * f22], -1),
+                ],
+                -2,
+            )
+            * k[..., None, None]
+        )
+        if i == 0:
+            K[..., 0:2, 0:2] += D[..., 2:, 2:]
+        else:
+            K[..., 2 * i - 2 : 2 * i + 2, 2 * i - 2 : 2 * i + 2] += D
+    w2 = beta_bar**4  # Omega^2 in these units
+    for i in range(n):
+        K[..., 2 * i, 2 * i] -= mass[..., i] * w2
+        K[..., 2 * i, 2 * i + 1] -= moment[..., i] * w2
+        K[..., 2 * i + 1, 2 * i] -= moment[..., i] * w2
+        K[..., 2 * i + 1, 2 * i + 1] -= inertia[..., i] * w2
+    return K, F, lam
+
+
+def _chain_count(beta_bar, chain):
+    K, _, lam = _chain_matrix(beta_bar, chain)
+    return clamped_clamped_count(lam).sum(-1) + sign_count(K)
+
+
+def _chain_function(beta_bar, chain):
+    K, F, _ = _chain_matrix(beta_bar, chain)
+    return np.linalg.det(K) * np.prod(F["clamped"], axis=-1)
+
+
+def _chain_eigenvalues(chain, n_modes):
+    """First n_modes roots for flat chains (npts, n_members); returns (npts, n_modes)."""
+    npts = chain[0].shape[0]
+    nmem = chain[0].shape[-1]
+    # Upper bound holding n_modes roots.
+    hi = np.full(npts, 2.0)
+    for _ in range(200):
+        short = _chain_count(hi, chain) < n_modes
+        if not short.any():
+            break
+        hi[short] *= 2.0
+    pt = np.repeat(np.arange(npts), n_modes)
+    k = np.tile(np.arange(1, n_modes + 1), npts)
+    sub = [a[pt] for a in chain]
+    lo = np.zeros(pt.size)
+    hi = hi[pt]
+    n_lo = np.zeros(pt.size, dtype=int)
+    n_hi = _chain_count(hi, sub)
+    # Bisection on the count until each bracket holds exactly the k-th root.
+    for _ in range(200):
+        todo = ~((n_lo == k - 1) & (n_hi == k)) & (hi - lo > 4 * np.finfo(float).eps * hi)
+        if not todo.any():
+            break
+        idx = np.nonzero(todo)[0]
+        mid = 0.5 * (lo[idx] + hi[idx])
+        n_mid = _chain_count(mid, [a[idx] for a in sub])
+        up = n_mid >= k[idx]
+        hi[idx[up]], n_hi[idx[up]] = mid[up], n_mid[up]
+        lo[idx[~up]], n_lo[idx[~up]] = mid[~up], n_mid[~up]
+    roots = 0.5 * (lo + hi)
+    f_lo = _chain_function(lo, sub)
+    f_hi = _chain_function(hi, sub)
+    ok = (n_lo == k - 1) & (n_hi == k) & (np.sign(f_lo) * np.sign(f_hi) < 0)
+    if ok.any():
+        idx = np.nonzero(ok)[0]
+        flat_args = tuple(a[idx, j] for a in sub for j in range(nmem))
+
+        def f(x, *args):
+            ch = [np.stack(args[m * nmem : (m + 1) * nmem], -1) for m in range(len(_FIELDS))]
+            return _chain_function(x, ch)
+
+        res = elementwise.find_root(
+            f,
+            (lo[idx], hi[idx]),
+            args=flat_args,
+            tolerances=dict(xatol=_XATOL, xrtol=4 * np.finfo(float).eps, fatol=0.0, frtol=0.0),
+        )
+        good = res.success & (res.x >= lo[idx]) & (res.x <= hi[idx])
+        roots[idx[good]] = res.x[good]
+        bad = idx[~good]
+    else:
+        bad = np.zeros(0, dtype=int)
+    # Fallback (not expected): pure count bisection to machine precision.
+    rest = np.union1d(np.nonzero(~ok)[0], bad)
+    if rest.size:
+        l, h = lo[rest], hi[rest]
+        s = [a[rest] for a in sub]
+        for _ in range(80):
+            m = 0.5 * (l + h)
+            up = _chain_count(m, s) >= k[rest]
+            h = np.where(up, m, h)
+            l = np.where(up, l, m)
+        roots[rest] = 0.5 * (l + h)
+    return roots.reshape(npts, n_modes)
+
+
+# --------------------------------------------------------------------------- two-link arm
+def _check_inertia(**kw):
+    out = {}
+    for name, value in kw.items():
+        arr = np.asarray(value, dtype=float)
+        if not np.all(np.isfinite(arr)):
+            raise ValueError(f"{name} must be finite, got {value!r}")
+        if np.any(arr < 0):
+            raise ValueError(f"{name} must be >= 0 (a rotary inertia ratio), got {value!r}")
+        out[name] = arr
+    return out
+
+
+def _arm_chain(alpha_m1, alpha_m2, alpha_M, alpha_L, chi, j1, j2):
+    p = modal.validate_parameters(
+        alpha_m1=alpha_m1, alpha_m2=alpha_m2, alpha_M=alpha_M, alpha_L=alpha_L, chi=chi
+    )
+    p.update(_check_inertia(j1=j1, j2=j2))
+    arrs = np.broadcast_arrays(*p.values())
+    am1, am2, aM, aL, chi, j1, j2 = arrs
+    one, zero = np.ones_like(am1), np.zeros_like(am1)
+    chain = (
+        np.stack([one, chi], -1),
+        np.stack([one, aM], -1),
+        np.stack([one, aL], -1),
+        np.stack([am1, am2], -1),
+        np.stack([zero, zero], -1),
+        np.stack([j1, j2], -1),
+    )
+    return chain, am1.shape
+
+
+def dynamic_stiffness(
+    beta_bar, alpha_m1=1.0, alpha_m2=1.0, alpha_M=1.0, alpha_L=1.0, chi=1.0, *, j1=0.0, j2=0.0
+):
+    """Global dynamic stiffness matrix K(beta_bar) of the continuum arm.
+
+    Parameters
+    ----------
+    beta_bar : array_like
+        Frequency parameter beta L1 [-].
+    alpha_m1, alpha_m2, alpha_M, alpha_L, chi : array_like
+        The paper's nondimensional parameters (eq. 12) [-].
+    j1, j2 : array_like
+        Rotary inertias at the joint and tip, J / (rho1 A1 L1^3) [-], >= 0.
+
+    Returns
+    -------
+    ndarray
+        Shape ``broadcast + (4, 4)``, DOFs (joint w/L1, joint slope, tip w/L1, tip
+        slope), in units of E1 I1 / L1^3.  Singular at the natural frequencies; has
+        poles at the clamped-clamped frequencies of either link.
+    """
+    chain, _ = _arm_chain(alpha_m1, alpha_m2, alpha_M, alpha_L, chi, j1, j2)
+    return _chain_matrix(beta_bar, chain)[0]
+
+
+def root_count(
+    beta_bar, alpha_m1=1.0, alpha_m2=1.0, alpha_M=1.0, alpha_L=1.0, chi=1.0, *, j1=0.0, j2=0.0
+):
+    """Wittrick-Williams count: number of natural frequencies below ``beta_bar``.
+
+    Returns ``J0(beta_bar) + J0(delta beta_bar) + s{K(beta_bar)}`` (module docstring),
+    an int array of the broadcast shape.
+    """
+    chain, _ = _arm_chain(alpha_m1, alpha_m2, alpha_M, alpha_L, chi, j1, j2)
+    return _chain_count(np.asarray(beta_bar, dtype=float), chain)
+
+
+def frequency_function(
+    beta_bar, alpha_m1=1.0, alpha_m2=1.0, alpha_M=1.0, alpha_L=1.0, chi=1.0, *, j1=0.0, j2=0.0
+):
+    """Pole-free frequency function of the continuum arm [-].
+
+    ``det K(beta_bar) * prod_i Delta(lambda_i) (1 + lambda_i^-4) / cosh(lambda_i)``
+    over the two links (``lambda_1 = beta_bar``, ``lambda_2 = delta beta_bar``); its
+    positive zeros are the natural frequencies.
+    """
+    chain, _ = _arm_chain(alpha_m1, alpha_m2, alpha_M, alpha_L, chi, j1, j2)
+    return _chain_function(np.asarray(beta_bar, dtype=float), chain)
+
+
+def _n_modes(n_modes):
+    n = int(n_modes)
+    if n < 1 or n != n_modes:
+        raise ValueError(f"n_modes must be an integer >= 1, got {n_modes!r}")
+    return n
+
+
+def eigenvalues(
+    alpha_m1=1.0, alpha_m2=1.0, alpha_M=1.0, alpha_L=1.0, chi=1.0, *, n_modes=6, j1=0.0, j2=0.0
+):
+    """First ``n_modes`` natural frequencies beta_bar of the continuum arm, ascending.
+
+    Parameters
+    ----------
+    alpha_m1, alpha_m2 : array_like
+        Joint and tip mass ratios m1/(rho1 A1 L1), m2/(rho1 A1 L1) [-], >= 0.
+    alpha_M, alpha_L, chi : array_like
+        Mass density, length and flexural rigidity ratios [-], > 0.
+    n_modes : int
+        Number of roots per point.
+    j1, j2 : array_like
+        Rotary inertias at the joint and tip, J / (rho1 A1 L1^3) [-], >= 0.
+
+    Returns
+    -------
+    ndarray
+        Shape ``np.broadcast_shapes(params) + (n_modes,)``, beta_bar = beta L1 [-]
+        (``beta^4 = rho1 A1 Omega^2 / (E1 I1)``), absolute accuracy better than 1e-10;
+        same contract as :func:`flexarm.modal.eigenvalues`.
+
+    Notes
+    -----
+    Wittrick-Williams count, bisection to isolate each root, Chandrupatla polish on
+    :func:`frequency_function` (module docstring).  No root can be missed: the count
+    is exact whatever the spacing of the roots.
+    """
+    n_modes = _n_modes(n_modes)
+    chain, shape = _arm_chain(alpha_m1, alpha_m2, alpha_M, alpha_L, chi, j1, j2)
+    flat = [a.reshape(-1, a.shape[-1]) for a in chain]
+    if not flat[0].shape[0]:
+        return np.full(shape + (n_modes,), np.nan)
+    return _chain_eigenvalues(flat, n_modes).reshape(shape + (n_modes,))
+
+
+# --------------------------------------------------------------------------- one link
+def _cantilever_chain(mass_ratio, inertia_ratio, static_moment_ratio):
+    p = {}
+    for name, value in (("mass_ratio", mass_ratio), ("inertia_ratio", inertia_ratio)):
+        arr = np.asarray(value, dtype=float)
+        if not np.all(np.isfinite(arr)) or np.any(arr < 0):
+            raise ValueError(f"{name} must be finite and >= 0, got {value!r}")
+        p[name] = arr
+    d = np.asarray(static_moment_ratio, dtype=float)
+    if not np.all(np.isfinite(d)):
+        raise ValueError(f"static_moment_ratio must be finite, got {static_moment_ratio!r}")
+    m, j, d = np.broadcast_arrays(p["mass_ratio"], p["inertia_ratio"], d)
+    if np.any(d**2 > m * j * (1 + 1e-12)):
+        raise ValueError(
+            "static_moment_ratio must satisfy static_moment_ratio^2 <= "
+            "mass_ratio * inertia_ratio (a rigid body's mass matrix)"
+        )
+    one = np.ones_like(m)[..., None]
+    return (one, one, one, m[..., None], d[..., None], j[..., None]), m.shape
+
+
+def cantilever_eigenvalues(
+    mass_ratio=0.0, inertia_ratio=0.0, *, static_moment_ratio=0.0, n_modes=3
+):
+    """Clamped beam with a rigid tip body: roots beta L of the exact frequency equation.
+
+    Parameters
+    ----------
+    mass_ratio : array_like
+        Tip mass over beam mass, M / (rho A L) [-], >= 0.
+    inertia_ratio : array_like
+        Tip rotary inertia about the beam's tip, J / (rho A L^3) [-], >= 0.
+    static_moment_ratio : array_like
+        First moment of the tip body's mass about the tip, d / (rho A L^2) [-] (the body
+        lying towards +x); ``d^2 <= M J``.  0 for a point mass.
+    n_modes : int
+        Number of roots per point.
+
+    Returns
+    -------
+    ndarray
+        ``beta L`` [-], shape ``broadcast + (n_modes,)``, ascending; the frequencies are
+        ``Omega = (beta L)^2 sqrt(E I / (rho A L^4))`` [rad/s].
+
+    Notes
+    -----
+    Same dynamic-stiffness and Wittrick-Williams machinery as :func:`eigenvalues`, one
+    member.  Without tip body: 1.8751, 4.6941, 7.8548 (clamped-free beam).
+    """
+    n_modes = _n_modes(n_modes)
+    chain, shape = _cantilever_chain(mass_ratio, inertia_ratio, static_moment_ratio)
+    flat = [np.broadcast_to(a, shape + (1,)).reshape(-1, 1) for a in chain]
+    if not flat[0].shape[0]:
+        return np.full(shape + (n_modes,), np.nan)
+    return _chain_eigenvalues(flat, n_modes).reshape(shape + (n_modes,))
+
+
+def cantilever_root_count(beta_L, mass_ratio=0.0, inertia_ratio=0.0, *, static_moment_ratio=0.0):
+    """Wittrick-Williams count of the clamped beam with a tip body below ``beta_L``."""
+    chain, _ = _cantilever_chain(mass_ratio, inertia_ratio, static_moment_ratio)
+    return _chain_count(np.asarray(beta_L, dtype=float), chain)
+
+
+# --------------------------------------------------------------------------- comparison
+def difference_from_paper_model(
+    alpha_m1=1.0, alpha_m2=1.0, alpha_M=1.0, alpha_L=1.0, chi=1.0, *, n_modes=6, model="published"
+):
+    """Relative difference of the paper's eigenvalues from the continuum arm's.
+
+    Returns
+    -------
+    dict of ndarray
+        ``"paper"`` and ``"continuum"`` beta_bar [-] and ``"relative_difference"``
+        ``(paper - continuum) / continuum`` [-], each of shape ``broadcast +
+        (n_modes,)``, modes matched by order.  ``model`` selects the paper's variant
+        (``"published"`` or ``"consistent"``, :func:`flexarm.modal.eigenvalues`).
+    """
+    args = dict(alpha_m1=alpha_m1, alpha_m2=alpha_m2, alpha_M=alpha_M, alpha_L=alpha_L, chi=chi)
+    paper = modal.eigenvalues(**args, model=model, n_modes=n_modes)
+    cont = eigenvalues(**args, n_modes=n_modes)
+    return {"paper": paper, "continuum": cont, "relative_difference": (paper - cont) / cont}
