@@ -88,14 +88,19 @@ def _schema_error(err):
                        f"allowed: {_allowed(err)}")
 
 
+def _resolve(schema, root):
+    while "$ref" in schema:
+        schema = root["$defs"][schema["$ref"].split("/")[-1]]
+    return schema
+
+
 def _fill_defaults(instance, schema, root):
     """Fill defaults from ``schema`` into ``instance`` (recursively, through $ref)."""
-    if "$ref" in schema:
-        name = schema["$ref"].split("/")[-1]
-        schema = root["$defs"][name]
+    schema = _resolve(schema, root)
     if not isinstance(instance, dict):
         return
     for key, sub in schema.get("properties", {}).items():
+        sub = _resolve(sub, root)
         if key not in instance and "default" in sub:
             instance[key] = copy.deepcopy(sub["default"])
         if key in instance:
@@ -165,34 +170,39 @@ def check(config, schema=None, *, published=None):
     except ValueError as exc:
         raise ConfigError(f"config.{exc}") from None
     for name, study in cfg["studies"].items():
-        base = f"config.studies.{name}"
-        for p, v in study["fixed"].items():
-            _check_value(f"{base}.fixed.{p}", p, v)
-        both = sorted(set(study["vary"]) & set(config["studies"][name].get("fixed", {})))
-        if both:
-            raise ConfigError(f"{base}.fixed.{both[0]}: {both[0]} is varied by this study "
-                              f"(vary: {study['vary']}); allowed: fix only parameters not varied")
-        study["fixed"] = {p: v for p, v in study["fixed"].items() if p not in study["vary"]}
-        values = study_values(study)
-        if isinstance(study["values"], dict):
-            v = study["values"]
-            if v["stop"] < v["start"]:
-                raise ConfigError(f"{base}.values.stop: value {v['stop']!r} is not allowed; "
-                                  f"allowed: >= start ({v['start']!r})")
-        else:
-            if len(set(values)) != len(values):
-                dup = next(x for x in values if values.count(x) > 1)
-                raise ConfigError(f"{base}.values: value {dup!r} appears twice; "
-                                  f"allowed: distinct grid values")
-        for i, v in enumerate(values):
-            for p in study["vary"]:
-                key = (f"{base}.values[{i}]" if isinstance(study["values"], list)
-                       else f"{base}.values")
-                _check_value(key, p, v)
+        _check_grid(f"config.studies.{name}", study, config["studies"][name])
         if published is not None and study["published"] and study["published"] not in published:
-            raise ConfigError(f"{base}.published: value {study['published']!r} is not allowed; "
-                              f"allowed: one of {', '.join(sorted(published))} or \"\"")
+            raise ConfigError(f"config.studies.{name}.published: value {study['published']!r} "
+                              f"is not allowed; allowed: one of {', '.join(sorted(published))} "
+                              f"or \"\"")
+    for name, fig in cfg["mode_shapes"].items():
+        _check_grid(f"config.mode_shapes.{name}", fig, config["mode_shapes"][name])
     return cfg
+
+
+def _check_grid(base, study, raw):
+    """Domain checks of a grid (a study or a figure): values, fixed, vary."""
+    for p, v in study["fixed"].items():
+        _check_value(f"{base}.fixed.{p}", p, v)
+    both = sorted(set(study["vary"]) & set(raw.get("fixed", {})))
+    if both:
+        raise ConfigError(f"{base}.fixed.{both[0]}: {both[0]} is varied here "
+                          f"(vary: {study['vary']}); allowed: fix only parameters not varied")
+    study["fixed"] = {p: v for p, v in study["fixed"].items() if p not in study["vary"]}
+    values = study_values(study)
+    if isinstance(study["values"], dict):
+        v = study["values"]
+        if v["stop"] < v["start"]:
+            raise ConfigError(f"{base}.values.stop: value {v['stop']!r} is not allowed; "
+                              f"allowed: >= start ({v['start']!r})")
+    elif len(set(values)) != len(values):
+        dup = next(x for x in values if values.count(x) > 1)
+        raise ConfigError(f"{base}.values: value {dup!r} appears twice; "
+                          f"allowed: distinct grid values")
+    for i, v in enumerate(values):
+        key = f"{base}.values[{i}]" if isinstance(study["values"], list) else f"{base}.values"
+        for p in study["vary"]:
+            _check_value(key, p, v)
 
 
 def study_values(study):

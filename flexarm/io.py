@@ -74,7 +74,11 @@ def eigen_dataset(grid, *, model, n_modes, start=0, study="", varies=()):
     """
     p = {k: np.asarray(grid[k], dtype=float) for k in modal.PARAMETERS}
     beta = modal.eigenvalues(**p, model=model, n_modes=n_modes)
-    const = modal.mode_constants(beta, *(p[k][:, None] for k in modal.PARAMETERS), model=model)
+    if model == "continuum":       # its mode shapes are not the paper's: no constants
+        const = np.full(beta.shape + (4,), np.nan)
+    else:
+        const = modal.mode_constants(beta, *(p[k][:, None] for k in modal.PARAMETERS),
+                                     model=model)
     n = beta.shape[0]
     coords = {
         "point": ("point", np.arange(start, start + n), {"long_name": "grid point index",
@@ -95,7 +99,8 @@ def eigen_dataset(grid, *, model, n_modes, start=0, study="", varies=()):
         "study": study,
         "varies": " ".join(varies),
         "flexarm_version": flexarm.__version__,
-        "source": "flexarm.modal.eigenvalues (paper eqs. 13-14, SPEC.md section 3)",
+        "source": ("flexarm.continuum.eigenvalues (standard continuum arm)" if model == "continuum"
+                   else "flexarm.modal.eigenvalues (paper eqs. 13-14, SPEC.md section 3)"),
     }
     for k in modal.PARAMETERS:
         if k not in varies:
@@ -111,7 +116,8 @@ def merge_chunks(paths):
             ds.load()
         by_model.setdefault(ds.attrs["model"], []).append(ds)
     parts = []
-    for model in sorted(by_model, key=lambda m: modal.MODELS.index(m)):
+    order = modal.MODELS + ("continuum",)
+    for model in sorted(by_model, key=order.index):
         chunks = sorted(by_model[model], key=lambda d: int(d.point[0]))
         ds = xr.concat(chunks, dim="point", data_vars="all", coords="different",
                        compat="equals", join="outer", combine_attrs="drop_conflicts")

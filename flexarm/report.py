@@ -17,7 +17,7 @@ import numpy as np
 
 import flexarm
 
-__all__ = ["provenance", "study_context", "errata_context", "plot_study", "render",
+__all__ = ["provenance", "study_context", "errata_context", "render",
            "SCIENTIFIC_PACKAGES", "changes_context"]
 
 SCIENTIFIC_PACKAGES = ("numpy", "scipy", "xarray", "netCDF4", "matplotlib", "jinja2", "PyYAML",
@@ -95,7 +95,7 @@ def study_context(name, study_cfg, ds, cmp=None, figure=None):
             lines.append({"kind": "printed", "label": f"printed (row {lab:g})" if note else "printed",
                           "erratum": note,
                           "cells": [{"text": _fmt(x, 4), "miss": False} for x in cmp.printed.values[i]]})
-        for m in models:
+        for m in [m for m in models if m != "continuum"]:      # continuum: own section
             beta = ds.beta_bar.sel(model=m).values[j]
             lines.append({"kind": f"computed {m}", "label": m,
                           "cells": [{"text": _fmt(x), "miss": False} for x in beta]})
@@ -162,7 +162,7 @@ def errata_context(errata, studies, comparisons, tolerance):
             item["lines"] = lines
         elif e["kind"] == "model_variant":
             rows = []
-            for m in [str(x) for x in cmp.model.values]:
+            for m in [str(x) for x in cmp.model.values if str(x) != "continuum"]:
                 d = cmp.difference.sel(model=m).values
                 rows.append({"model": m, "hit": int(cmp.reproduced.sel(model=m).sum()),
                              "total": int(d.size), "max": float(np.nanmax(np.abs(d))),
@@ -171,43 +171,6 @@ def errata_context(errata, studies, comparisons, tolerance):
             item["variants"] = rows
         out.append(item)
     return out
-
-
-def plot_study(ds, study_cfg, out_path, cmp=None):
-    """Figure of beta_bar_n against the varied parameter: both variants, printed markers."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    matplotlib.rcParams["svg.hashsalt"] = "flexarm"
-    p = study_cfg["vary"][0]
-    x = ds[p].values
-    order = np.argsort(x)
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    styles = {"published": "-", "consistent": "--"}
-    for m in ds.model.values:
-        beta = ds.beta_bar.sel(model=m).values
-        for n in range(beta.shape[1]):
-            ax.plot(x[order], beta[order, n], styles.get(str(m), ":"),
-                    color=colors[n % len(colors)], lw=1.3,
-                    marker="." if len(x) < 30 else None, ms=4,
-                    label=f"{m}" if n == 0 else None)
-    if cmp is not None:
-        ax.plot(np.repeat(cmp.compared_at.values, cmp.sizes["mode"]), cmp.printed.values.ravel(),
-                "o", mfc="none", mec="k", ms=6, label="printed")
-    ax.set_xlabel(" = ".join(symbol(q, html=False) for q in study_cfg["vary"]) + " [-]")
-    ax.set_ylabel("β̄ₙ = βL₁ [-]")
-    ax.set_title(study_cfg["title"] or "", fontsize=10)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="best")
-    fig.tight_layout()
-    Path(out_path).parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(out_path).with_name(Path(out_path).name + ".tmp")
-    fig.savefig(tmp, format="svg", metadata={"Date": None, "Creator": "flexarm"})
-    plt.close(fig)
-    os.replace(tmp, out_path)
 
 
 def changes_context(json_path, fragment_path):
@@ -234,3 +197,95 @@ def render(context, template_dir, out_path, template="index.html.j2"):
     tmp = out_path.with_name(out_path.name + ".tmp")
     tmp.write_text(html)
     os.replace(tmp, out_path)
+
+
+def _pct(x):
+    return f"{100 * x:+.2f} %"
+
+
+def latex_to_html(tex):
+    """A small LaTeX subset (the static equations) as HTML with sub/superscripts."""
+    import html
+    import re
+
+    t = tex
+    for a, b in (("\\left", ""), ("\\right", ""), ("\\quad", " ;<br>"), ("\\dots", "…"),
+                 ("\\,", " "), ("\\rho", "ρ"), ("'", "′")):
+        t = t.replace(a, b)
+    frac = re.compile(r"\\frac\{([^{}]*)\}\{([^{}]*)\}")
+    while frac.search(t):
+        t = frac.sub(lambda m: "/".join(g if re.fullmatch(r"[\w^]+", g) else f"({g})"
+                                        for g in m.groups()), t)
+    t = html.escape(t, quote=False).replace("&lt;br&gt;", "<br>")
+    t = re.sub(r"_\{([^{}]*)\}", r"<sub>\1</sub>", t)
+    t = re.sub(r"_([A-Za-z0-9])", r"<sub>\1</sub>", t)
+    t = re.sub(r"\^\{([^{}]*)\}", r"<sup>\1</sup>", t)
+    t = re.sub(r"\^([A-Za-z0-9])", r"<sup>\1</sup>", t)
+    return t.replace("{", "").replace("}", "")
+
+
+def static_context(ds, cfg, figure):
+    """Fig. 3: figure, joint and tip deflections [mm], the FEM check, eq. (24) as printed."""
+    from flexarm import static
+
+    rows = []
+    for i, case in enumerate(ds.case.values):
+        rows.append({"case": str(case), "E1": f"{ds.E1.values[i] / 1e9:g}",
+                     "E2": f"{ds.E2.values[i] / 1e9:g}",
+                     "joint": f"{1e3 * ds.joint.values[i]:.3f}",
+                     "tip": f"{1e3 * ds.tip.values[i]:.3f}",
+                     "joint_fem": f"{1e3 * ds.joint_fem.values[i]:.3f}",
+                     "tip_fem": f"{1e3 * ds.tip_fem.values[i]:.3f}",
+                     "rel": f"{ds.fem_rel_diff.values[i]:.1e}"})
+    return {"title": cfg["title"], "caption": cfg["caption"], "figure": figure, "rows": rows,
+            "beam": cfg["beam"], "alpha_m1": f"{cfg['alpha_m1']:g}",
+            "alpha_m2": f"{cfg['alpha_m2']:g}", "fem_elements": cfg["fem_elements"],
+            "max_rel": f"{float(ds.fem_rel_diff.max()):.1e}",
+            "eq24_printed": latex_to_html(static.EQ24_PRINTED),
+            "eq24_derived": latex_to_html(static.EQ24_DERIVED),
+            "eq24_differences": static.EQ24_DIFFERENCES}
+
+
+def shapes_context(name, cfg, ds, figure):
+    """Figs. 4-7: figure, the chosen values, and the roots whose shapes are drawn."""
+    rows = []
+    for i in range(ds.sizes["curve"]):
+        rows.append({"value": f"{float(ds.parameter_value[i]):g}",
+                     "beta": [f"{x:.6f}" for x in ds.beta_bar.values[i]]})
+    return {"id": name, "title": cfg["title"] or name, "caption": cfg["caption"],
+            "note": cfg["note"], "figure": figure, "model": cfg["model"],
+            "varies": " = ".join(symbol(p) for p in cfg["vary"]),
+            "fixed": ", ".join(f"{symbol(p)} = {v:g}" for p, v in cfg["fixed"].items()),
+            "rows": rows, "n_modes": ds.sizes["mode"], "single": ds.sizes["curve"] == 1}
+
+
+def continuum_context(items, figure):
+    """Paper model vs continuum model: per-study tables and a statement from the numbers.
+
+    ``items`` is a list of (study id, title, varies, dataset from
+    :func:`flexarm.figures.continuum_difference`).
+    """
+    studies, allrel = [], []
+    for sid, title, varies, ds in items:
+        x = ds[varies[0]].values
+        rel = ds.relative_difference.values
+        allrel.append(rel)
+        rows = [{"value": f"{x[j]:g}",
+                 "cells": [{"paper": f"{ds.paper.values[j, m]:.4f}",
+                            "continuum": f"{ds.continuum.values[j, m]:.4f}",
+                            "rel": _pct(rel[j, m])} for m in range(rel.shape[1])]}
+                for j in range(len(x))]
+        studies.append({"id": sid, "title": title,
+                        "varies": " = ".join(symbol(p) for p in varies), "rows": rows,
+                        "n_modes": rel.shape[1]})
+    statement = []
+    if allrel:
+        n = min(r.shape[1] for r in allrel)
+        rel = np.concatenate([r[:, :n] for r in allrel])
+        for m in range(n):
+            lo, hi, med = rel[:, m].min(), rel[:, m].max(), np.median(rel[:, m])
+            side = ("always above" if lo > 0 else "always below" if hi < 0
+                    else "on both sides of")
+            statement.append({"mode": m + 1, "lo": _pct(lo), "hi": _pct(hi), "median": _pct(med),
+                              "side": side, "npoints": rel.shape[0]})
+    return {"studies": studies, "figure": figure, "statement": statement}

@@ -25,7 +25,7 @@ def published():
 
 def test_shipped_config_is_valid_and_defaults_are_filled(cfg, published):
     out = fxconfig.check(cfg, published=published)
-    assert out["studies"]["table1"]["models"] == ["published", "consistent"]
+    assert out["studies"]["table1"]["models"] == ["published", "consistent", "continuum"]
     assert out["studies"]["table1"]["n_modes"] == 6
     assert out["studies"]["table2"]["fixed"] == {"alpha_M": 1.0, "alpha_L": 1.0, "chi": 1.0}
     assert cfg["studies"]["table1"].get("n_modes") is None          # input left unchanged
@@ -35,8 +35,14 @@ def test_shipped_config_is_valid_and_defaults_are_filled(cfg, published):
 def test_every_schema_key_has_description_and_default():
     schema = fxconfig.load_schema()
 
+    def resolve(node):
+        while "$ref" in node:
+            node = schema["$defs"][node["$ref"].split("/")[-1]]
+        return node
+
     def walk(node, path):
         for key, sub in node.get("properties", {}).items():
+            sub = resolve(sub)
             assert "description" in sub, f"{path}.{key} has no description"
             required = key in node.get("required", [])
             assert "default" in sub or required or path.endswith("values"), \
@@ -59,7 +65,7 @@ def set_in(cfg, path, value):
 
 
 @pytest.mark.parametrize("path, value, message", [
-    (["bogus"], 1, r"config\.bogus: unknown key 'bogus'; allowed here: errata, points_per_job"),
+    (["bogus"], 1, r"config\.bogus: unknown key 'bogus'; allowed here: errata, mode_shapes, points_per_job"),
     (["studies", "table1", "colour"], "red", r"config\.studies\.table1\.colour: unknown key"),
     (["studies", "table1", "fixed", "gamma"], 1, r"fixed\.gamma: unknown key 'gamma'; allowed here: "
                                                r"alpha_L, alpha_M, alpha_m1, alpha_m2, chi"),
@@ -80,7 +86,7 @@ def set_in(cfg, path, value):
     (["studies", "table1", "values"], {"start": 2, "stop": 1, "num": 3},
      r"values\.stop: value 1 is not allowed; allowed: >= start"),
     (["studies", "table1", "models"], ["published", "fancy"],
-     r"models\[1\]: value 'fancy' is not allowed; allowed: one of published, consistent"),
+     r"models\[1\]: value 'fancy' is not allowed; allowed: one of published, consistent, continuum"),
     (["studies", "table1", "models"], [], r"models: value \[\] is not allowed"),
     (["studies", "table1", "vary"], ["alpha_x"], r"vary\[0\]: value 'alpha_x' is not allowed; "
                                                  r"allowed: one of alpha_m1, alpha_m2"),

@@ -20,6 +20,8 @@ SMALL = {
         "table3": {"vary": ["chi"], "values": [0.5, 0.75, 1, 1.25, 1.5, 2],
                    "published": "table3", "title": "Table 3"},
     },
+    "mode_shapes": {"figA": {"vary": ["chi"], "values": [0.5, 2], "n_modes": 2,
+                             "title": "Fig. A", "note": "Chosen for the test."}},
 }
 
 
@@ -50,7 +52,7 @@ def test_grid_is_split_into_chunks_per_model(built):
                     for p in (built / "results" / "chunks").rglob("*.nc"))
     assert chunks == ["sweep/published/0000.nc", "sweep/published/0001.nc",
                       "sweep/published/0002.nc", "table3/consistent/0000.nc",
-                      "table3/published/0000.nc"]
+                      "table3/continuum/0000.nc", "table3/published/0000.nc"]
     assert not list((built / "results").rglob("*.tmp"))
     for log in ("solve_chunk/sweep/published/0002.log", "merge_study/sweep.log", "report.log"):
         assert (built / "logs" / log).exists()
@@ -73,16 +75,27 @@ def test_chunk_dataset_contents(built):
 @pytest.mark.slow
 def test_merged_study_and_report(built):
     with xr.open_dataset(built / "results" / "studies" / "table3.nc") as ds:
-        assert list(ds.model.values) == ["published", "consistent"]
-        assert dict(ds.sizes) == {"model": 2, "point": 6, "mode": 6}
+        assert list(ds.model.values) == ["published", "consistent", "continuum"]
+        assert dict(ds.sizes) == {"model": 3, "point": 6, "mode": 6}
     with xr.open_dataset(built / "results" / "studies" / "sweep.nc") as ds:
         assert ds.sizes["point"] == 25 and list(ds.point.values) == list(range(25))
     html = (built / "results" / "report" / "index.html").read_text()
     assert "<strong>36 of 36</strong> printed cells reproduced within 0.0001" in html
     assert 'id="sweep"' in html and "A sweep" in html and "No printed table" in html
-    assert 'src="figures/table3.svg"' in html
-    assert (built / "results" / "report" / "figures" / "sweep.svg").exists()
+    assert 'src="figures/study-table3.svg"' in html
+    assert (built / "results" / "report" / "figures" / "study-sweep.svg").exists()
     assert str(built) not in html                      # no absolute paths in the result
+    for fig in ("shapes-figA", "static_deflection", "continuum"):
+        assert f'src="figures/{fig}.svg"' in html
+        assert (built / "results" / "report" / "figures" / f"{fig}.svg").stat().st_size > 1000
+    assert "Chosen for the test." in html and "Paper model vs. continuum model" in html
+    with xr.open_dataset(built / "results" / "figures" / "shapes-figA.nc") as ds:
+        assert dict(ds.sizes) == {"curve": 2, "mode": 2, "position": 202}
+        assert list(ds.parameter_value.values) == [0.5, 2.0]
+    manifest = (built / "results" / "snapshot" / "manifest.json").read_text()
+    for name in ("figure.shapes-figA", "figure.static_deflection", "figure.continuum-table3",
+                 "study.sweep", "table.table3"):
+        assert f'"{name}"' in manifest
 
 
 def planned_jobs(workdir):
@@ -134,7 +147,7 @@ def test_editing_one_study_reruns_only_that_study(built, tmp_path):
 @pytest.mark.slow
 @pytest.mark.parametrize("path, value, message", [
     (["studies", "sweep", "models"], ["published", "fancy"],
-     "config.studies.sweep.models[1]: value 'fancy' is not allowed; allowed: one of published, consistent"),
+     "config.studies.sweep.models[1]: value 'fancy' is not allowed; allowed: one of published, consistent, continuum"),
     (["studies", "sweep", "values"], [], "config.studies.sweep.values: value [] is not allowed"),
     (["studies", "sweep", "shape"], 1, "config.studies.sweep.shape: unknown key 'shape'"),
     (["studies", "table3", "values"], [0.5, -2], "value -2.0 is not allowed for chi; allowed: > 0"),

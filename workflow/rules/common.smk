@@ -47,3 +47,17 @@ def study_chunks(wildcards):
         for model in study["models"]
         for i in chunk_ids(wildcards.study)
     ]
+
+
+def _code_hash():
+    """Hash of the flexarm package's sources: a rule with ``params: code=CODE_HASH``
+    reruns when the package changes (Snakemake tracks only the scripts' own code)."""
+    import hashlib
+
+    h = hashlib.sha256()
+    for path in sorted(Path(workflow.basedir, "flexarm").glob("*.py")):
+        h.update(path.name.encode() + b"\0" + path.read_bytes())
+    return h.hexdigest()[:16]
+
+
+CODE_HASH = _code_hash()

@@ -6,13 +6,14 @@ rule solve_chunk:
     output:
         "results/chunks/{study}/{model}/{chunk}.nc",
     params:
+        code=CODE_HASH,
         chunk=chunk_params,
     log:
         "logs/solve_chunk/{study}/{model}/{chunk}.log",
     benchmark:
         "results/benchmarks/solve_chunk/{study}/{model}/{chunk}.tsv"
     wildcard_constraints:
-        model="published|consistent",
+        model="published|consistent|continuum",
         chunk=r"\d{4}",
     script:
         "../scripts/solve_chunk.py"
@@ -23,6 +24,8 @@ rule merge_study:
         study_chunks,
     output:
         "results/studies/{study}.nc",
+    params:
+        code=CODE_HASH,
     log:
         "logs/merge_study/{study}.log",
     script:
@@ -37,6 +40,7 @@ rule compare_study:
     output:
         "results/tables/{study}.nc",
     params:
+        code=CODE_HASH,
         table=lambda w: CFG["studies"][w.study]["published"],
         tolerance=CFG["tolerance"],
     log:

@@ -18,8 +18,9 @@ rule plot_study:
         study="results/studies/{study}.nc",
         table=study_table,
     output:
-        "results/report/figures/{study}.svg",
+        "results/report/figures/study-{study}.svg",
     params:
+        code=CODE_HASH,
         study=lambda w: CFG["studies"][w.study],
     log:
         "logs/plot_study/{study}.log",
@@ -31,7 +32,13 @@ rule report:
     input:
         studies=expand("results/studies/{study}.nc", study=STUDIES),
         tables=[f"results/tables/{s}.nc" for s in STUDIES if CFG["studies"][s]["published"]],
-        figures=expand("results/report/figures/{study}.svg", study=STUDIES),
+        study_figures=expand("results/report/figures/study-{study}.svg", study=STUDIES),
+        shapes=expand("results/figures/shapes-{fig}.nc", fig=SHAPE_FIGURES),
+        shape_figures=expand("results/report/figures/shapes-{fig}.svg", fig=SHAPE_FIGURES),
+        static="results/figures/static_deflection.nc",
+        static_figure="results/report/figures/static_deflection.svg",
+        continuum=expand("results/figures/continuum-{study}.nc", study=CONTINUUM_STUDIES),
+        continuum_figure=["results/report/figures/continuum.svg"] if CONTINUUM_STUDIES else [],
         errata=CFG["errata"],
         changes="results/report/changes.json",
         changes_fragment="results/report/changes_fragment.html",
@@ -40,6 +47,7 @@ rule report:
         index="results/report/index.html",
         changes="results/report/changes.html",
     params:
+        code=CODE_HASH,
         cfg=CFG,
         config_hash=CONFIG_HASH,
         template_dir=str(Path(workflow.basedir, "report", "templates")),

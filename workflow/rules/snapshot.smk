@@ -13,6 +13,10 @@ def snapshot_inputs():
     out.update(
         {f"table.{s}": f"results/tables/{s}.nc" for s in STUDIES if CFG["studies"][s]["published"]}
     )
+    out.update({f"figure.shapes-{f}": f"results/figures/shapes-{f}.nc" for f in SHAPE_FIGURES})
+    out["figure.static_deflection"] = "results/figures/static_deflection.nc"
+    out.update({f"figure.continuum-{s}": f"results/figures/continuum-{s}.nc"
+                for s in CONTINUUM_STUDIES})
     return out
 
 
@@ -22,6 +26,7 @@ rule snapshot:
     output:
         directory("results/snapshot"),
     params:
+        code=CODE_HASH,
         config_hash=CONFIG_HASH,
         tolerances=CFG["tolerances"],
     log:
@@ -37,6 +42,8 @@ rule diff_reference:
     output:
         json="results/report/changes.json",
         fragment="results/report/changes_fragment.html",
+    params:
+        code=CODE_HASH,
     log:
         "logs/diff_reference.log",
     script:

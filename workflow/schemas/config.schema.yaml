@@ -75,7 +75,163 @@ properties:
       pattern: "^[A-Za-z][A-Za-z0-9_]*$"
     additionalProperties:
       $ref: "#/$defs/study"
+  mode_shapes:
+    description: >-
+      Mode-shape figures (the paper's Figs. 4-7), keyed by figure name. Each varies
+      parameters like a study; the paper does not give the values drawn, so they are chosen
+      here and said so in the report.
+    type: object
+    default: {}
+    propertyNames:
+      pattern: "^[A-Za-z][A-Za-z0-9_]*$"
+    additionalProperties:
+      $ref: "#/$defs/shape_figure"
+  static_deflection:
+    description: The static deflection under gravity (the paper's Fig. 3, SPEC section 5).
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      title:
+        description: Heading of the figure.
+        type: string
+        default: Fig. 3
+      caption:
+        description: Caption (the paper's).
+        type: string
+        default: Static deflection of two-link manipulator
+      beam:
+        description: The links' data (both links alike), SI units.
+        type: object
+        additionalProperties: false
+        default: {L1: 0.35, L2: 0.35, b: 0.03, h: 0.003, rho: 7800.0}
+        properties:
+          L1: {description: "Length of link 1 [m].", type: number, exclusiveMinimum: 0, default: 0.35}
+          L2: {description: "Length of link 2 [m].", type: number, exclusiveMinimum: 0, default: 0.35}
+          b: {description: "Width of the cross-section [m].", type: number, exclusiveMinimum: 0, default: 0.03}
+          h: {description: "Thickness of the cross-section [m].", type: number, exclusiveMinimum: 0, default: 0.003}
+          rho: {description: "Density [kg/m^3].", type: number, exclusiveMinimum: 0, default: 7800.0}
+      alpha_m1:
+        description: Joint mass m1 / (rho A L1) [-] (not stated by the paper; 1 assumed).
+        type: number
+        minimum: 0
+        default: 1.0
+      alpha_m2:
+        description: Tip mass m2 / (rho A L1) [-] (not stated by the paper; 1 assumed).
+        type: number
+        minimum: 0
+        default: 1.0
+      gravity:
+        description: Gravitational acceleration [m/s^2].
+        type: number
+        exclusiveMinimum: 0
+        default: 9.81
+      cases:
+        description: Rigidity cases, each {label, E1, E2} with Young's moduli in Pa.
+        type: array
+        minItems: 1
+        default:
+          - {label: "E1 I1 > E2 I2", E1: 2.0e+11, E2: 1.0e+11}
+          - {label: "E1 I1 = E2 I2", E1: 2.0e+11, E2: 2.0e+11}
+          - {label: "E1 I1 < E2 I2", E1: 1.0e+11, E2: 2.0e+11}
+        items:
+          type: object
+          additionalProperties: false
+          required: [label, E1, E2]
+          properties:
+            label: {description: "Name of the case.", type: string, minLength: 1}
+            E1: {description: "Young's modulus of link 1 [Pa].", type: number, exclusiveMinimum: 0}
+            E2: {description: "Young's modulus of link 2 [Pa].", type: number, exclusiveMinimum: 0}
+      n_points:
+        description: Points per link of the drawn deflection.
+        type: integer
+        minimum: 2
+        default: 101
+      fem_elements:
+        description: Hermite finite elements per link of the check of the closed form.
+        type: integer
+        minimum: 1
+        default: 8
 $defs:
+  shape_figure:
+    type: object
+    additionalProperties: false
+    required: [vary, values]
+    properties:
+      title:
+        description: Heading of the figure.
+        type: string
+        default: ""
+      caption:
+        description: Caption (the paper's).
+        type: string
+        default: ""
+      note:
+        description: Why these values were chosen (shown in the report).
+        type: string
+        default: ""
+      vary:
+        $ref: "#/$defs/vary"
+      values:
+        description: Values of the varied parameters, one curve per value in each panel.
+        type: array
+        minItems: 1
+        maxItems: 8
+        items:
+          type: number
+      fixed:
+        $ref: "#/$defs/fixed"
+      n_modes:
+        description: Modes drawn, one panel each.
+        type: integer
+        minimum: 1
+        maximum: 12
+        default: 4
+      n_points:
+        description: Points per link.
+        type: integer
+        minimum: 2
+        default: 101
+      model:
+        description: Variant of the paper's model whose shapes are drawn.
+        type: string
+        enum: [published, consistent]
+        default: published
+  vary:
+    description: >-
+      Parameters set together to each grid value (Table 2 varies alpha_m1 and alpha_m2
+      together).
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items:
+      $ref: "#/$defs/parameter"
+  fixed:
+    description: Values of the parameters not varied (each defaults to 1).
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      alpha_m1:
+        description: Joint mass ratio m1/(rho1 A1 L1) [-], >= 0.
+        type: number
+        default: 1.0
+      alpha_m2:
+        description: Tip mass ratio m2/(rho1 A1 L1) [-], >= 0.
+        type: number
+        default: 1.0
+      alpha_M:
+        description: Mass density ratio rho2 A2/(rho1 A1) [-], > 0.
+        type: number
+        default: 1.0
+      alpha_L:
+        description: Length ratio L2/L1 [-], > 0.
+        type: number
+        default: 1.0
+      chi:
+        description: Flexural rigidity ratio E2 I2/(E1 I1) [-], > 0.
+        type: number
+        default: 1.0
   parameter:
     type: string
     enum: [alpha_m1, alpha_m2, alpha_M, alpha_L, chi]
@@ -93,14 +249,7 @@ $defs:
         type: string
         default: ""
       vary:
-        description: >-
-          Parameters set together to each grid value (Table 2 varies alpha_m1 and alpha_m2
-          together).
-        type: array
-        minItems: 1
-        uniqueItems: true
-        items:
-          $ref: "#/$defs/parameter"
+        $ref: "#/$defs/vary"
       values:
         description: >-
           Grid values of the varied parameters: a list, or {start, stop, num} for num evenly
@@ -125,40 +274,19 @@ $defs:
                 type: integer
                 minimum: 1
       fixed:
-        description: Values of the parameters not varied (each defaults to 1).
-        type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          alpha_m1:
-            description: Joint mass ratio m1/(rho1 A1 L1) [-], >= 0.
-            type: number
-            default: 1.0
-          alpha_m2:
-            description: Tip mass ratio m2/(rho1 A1 L1) [-], >= 0.
-            type: number
-            default: 1.0
-          alpha_M:
-            description: Mass density ratio rho2 A2/(rho1 A1) [-], > 0.
-            type: number
-            default: 1.0
-          alpha_L:
-            description: Length ratio L2/L1 [-], > 0.
-            type: number
-            default: 1.0
-          chi:
-            description: Flexural rigidity ratio E2 I2/(E1 I1) [-], > 0.
-            type: number
-            default: 1.0
+        $ref: "#/$defs/fixed"
       models:
-        description: Model variants solved (published reproduces the print; consistent fixes the joint shear).
+        description: >-
+          Models solved: the paper's variants (published reproduces the print; consistent
+          fixes the joint shear) and the standard continuum arm (continuum), compared in
+          "Paper model vs continuum model".
         type: array
         minItems: 1
         uniqueItems: true
-        default: [published, consistent]
+        default: [published, consistent, continuum]
         items:
           type: string
-          enum: [published, consistent]
+          enum: [published, consistent, continuum]
       n_modes:
         description: Number of eigenvalues beta_bar_1..n per grid point.
         type: integer

@@ -5,7 +5,8 @@ from pathlib import Path
 import xarray as xr
 
 from flexarm.compare import load_errata, summary_counts
-from flexarm.report import changes_context, errata_context, provenance, render, study_context
+from flexarm.report import (changes_context, continuum_context, errata_context, provenance, render,
+                            shapes_context, static_context, study_context)
 from flexarm.workflow import logged
 
 
@@ -21,21 +22,36 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
     names = sorted(cfg["studies"])
     studies = {n: {"cfg": cfg["studies"][n], "ds": _open(p)} for n, p in zip(names, sm.input.studies)}
     comparisons = {Path(p).stem: _open(p) for p in sm.input.tables}
+    def rel(path):
+        return Path(path).relative_to(out.parent).as_posix()
+
     sections = []
     for n in names:
-        fig = Path(sm.input.figures[names.index(n)]).relative_to(out.parent).as_posix()
+        fig = rel(sm.input.study_figures[names.index(n)])
         sections.append(study_context(n, cfg["studies"][n], studies[n]["ds"], comparisons.get(n),
                                       figure=fig))
     hit, total = summary_counts(comparisons.values(), "published")
     hit_c, total_c = summary_counts(comparisons.values(), "consistent")
+    hit_k, total_k = summary_counts(comparisons.values(), "continuum")
     context = {
         "tolerance": cfg["tolerance"],
-        "count": {"hit": hit, "total": total, "hit_consistent": hit_c, "total_consistent": total_c},
+        "count": {"hit": hit, "total": total, "hit_consistent": hit_c, "total_consistent": total_c,
+                  "hit_continuum": hit_k, "total_continuum": total_k},
         "studies": sections,
         "errata": errata_context(load_errata(sm.input.errata), studies, comparisons,
                                  cfg["tolerance"]),
         "provenance": provenance(sm.params.config_hash),
         "changes": changes_context(sm.input.changes, sm.input.changes_fragment),
+        "static": static_context(_open(sm.input.static), cfg["static_deflection"],
+                                 rel(sm.input.static_figure)),
+        "shapes": [shapes_context(Path(p).stem.removeprefix("shapes-"),
+                                  cfg["mode_shapes"][Path(p).stem.removeprefix("shapes-")],
+                                  _open(p), rel(f))
+                   for p, f in zip(sm.input.shapes, sm.input.shape_figures)],
+        "continuum": continuum_context(
+            [(s, cfg["studies"][s]["title"] or s, cfg["studies"][s]["vary"], _open(p))
+             for p in sm.input.continuum for s in [Path(p).stem.removeprefix("continuum-")]],
+            rel(sm.input.continuum_figure[0]) if sm.input.continuum_figure else None),
     }
     render(context, sm.params.template_dir, out)
     render(context, sm.params.template_dir, sm.output.changes, template="changes.html.j2")

@@ -1,0 +1,97 @@
+# Figures 3-7 and the comparison with the continuum arm: a dataset per figure (NetCDF,
+# under results/figures/), then a plot of it (local rules).
+
+SHAPE_FIGURES = sorted(CFG["mode_shapes"])
+CONTINUUM_STUDIES = [
+    s for s in STUDIES if {"published", "continuum"} <= set(CFG["studies"][s]["models"])
+]
+
+
+localrules:
+    plot_mode_shapes,
+    plot_static,
+    plot_continuum,
+
+
+rule mode_shapes:
+    output:
+        "results/figures/shapes-{fig}.nc",
+    params:
+        code=CODE_HASH,
+        fig=lambda w: CFG["mode_shapes"][w.fig],
+        grid=lambda w: {
+            k: [float(x) for x in v]
+            for k, v in fxconfig.study_grid(CFG["mode_shapes"][w.fig]).items()
+        },
+    log:
+        "logs/mode_shapes/{fig}.log",
+    script:
+        "../scripts/mode_shapes.py"
+
+
+rule static_deflection:
+    output:
+        "results/figures/static_deflection.nc",
+    params:
+        code=CODE_HASH,
+        cfg=CFG["static_deflection"],
+    log:
+        "logs/static_deflection.log",
+    script:
+        "../scripts/static_deflection.py"
+
+
+rule continuum_difference:
+    input:
+        "results/studies/{study}.nc",
+    output:
+        "results/figures/continuum-{study}.nc",
+    params:
+        code=CODE_HASH,
+    log:
+        "logs/continuum_difference/{study}.log",
+    script:
+        "../scripts/continuum_difference.py"
+
+
+rule plot_mode_shapes:
+    input:
+        "results/figures/shapes-{fig}.nc",
+    output:
+        "results/report/figures/shapes-{fig}.svg",
+    params:
+        code=CODE_HASH,
+        fig=lambda w: CFG["mode_shapes"][w.fig],
+    log:
+        "logs/plot_mode_shapes/{fig}.log",
+    script:
+        "../scripts/plot_mode_shapes.py"
+
+
+rule plot_static:
+    input:
+        "results/figures/static_deflection.nc",
+    output:
+        "results/report/figures/static_deflection.svg",
+    params:
+        code=CODE_HASH,
+        cfg=CFG["static_deflection"],
+    log:
+        "logs/plot_static.log",
+    script:
+        "../scripts/plot_static.py"
+
+
+rule plot_continuum:
+    input:
+        expand("results/figures/continuum-{study}.nc", study=CONTINUUM_STUDIES),
+    output:
+        "results/report/figures/continuum.svg",
+    params:
+        code=CODE_HASH,
+        titles=[CFG["studies"][s]["title"] or s for s in CONTINUUM_STUDIES],
+        varies=[CFG["studies"][s]["vary"] for s in CONTINUUM_STUDIES],
+    log:
+        "logs/plot_continuum.log",
+    script:
+        "../scripts/plot_continuum.py"

@@ -1,0 +1,14 @@
+"""Paper's model against the continuum arm over one study's grid (Snakemake script)."""
+
+import xarray as xr
+
+from flexarm.figures import continuum_difference
+from flexarm.io import write_netcdf
+from flexarm.workflow import logged
+
+with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
+    sm = snakemake  # noqa: F821
+    with xr.open_dataset(sm.input[0]) as ds:
+        out = continuum_difference(ds.load())
+    write_netcdf(out, sm.output[0])
+    log(f"max |relative difference| {float(abs(out.relative_difference).max()):.3f}")

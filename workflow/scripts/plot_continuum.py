@@ -1,0 +1,15 @@
+"""Plot paper-vs-continuum relative differences from their NetCDF datasets (Snakemake script)."""
+
+import xarray as xr
+
+from flexarm.plots import plot_continuum
+from flexarm.workflow import logged
+
+with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
+    sm = snakemake  # noqa: F821
+    data = []
+    for path, title, varies in zip(sm.input, sm.params.titles, sm.params.varies):
+        with xr.open_dataset(path) as ds:
+            data.append((title, varies, ds.load()))
+    plot_continuum(data, sm.output[0])
+    log(f"wrote {sm.output[0]}")

@@ -1,0 +1,14 @@
+"""Static deflection under gravity (Fig. 3) to NetCDF (Snakemake script)."""
+
+from flexarm.figures import static_dataset
+from flexarm.io import write_netcdf
+from flexarm.workflow import logged
+
+with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
+    sm = snakemake  # noqa: F821
+    c = sm.params.cfg
+    ds = static_dataset(beam=c["beam"], cases=c["cases"], alpha_m1=c["alpha_m1"],
+                        alpha_m2=c["alpha_m2"], gravity=c["gravity"], n_points=c["n_points"],
+                        fem_elements=c["fem_elements"])
+    write_netcdf(ds, sm.output[0])
+    log(f"closed form vs FEM, max relative difference {float(ds.fem_rel_diff.max()):.2e}")
