@@ -50,6 +50,28 @@ def _cmd_eigen(args):
     return 0
 
 
+def _cmd_resonance(args):
+    from flexarm import resonance
+
+    params = _params(args)
+    out = resonance.summary(a0=args.a0, mu2=args.damping, epsilon=args.epsilon, **params,
+                            model=args.model, scaling=args.scaling)
+    if args.json:
+        print(json.dumps({**out, "model": args.model, "params": params}))
+        return 0
+    print(f"model {args.model}, " + ", ".join(f"{k}={v:g}" for k, v in params.items())
+          + f"; a0={args.a0:g}, damping={args.damping:g}")
+    for k in ("Omega1", "Omega2", "alpha1", "alpha2", "alpha3", "k", "Gamma"):
+        print(f"{k:7s} = {out[k]:.10g}")
+    for name, sn in zip(("jump-up (B)", "jump-down (E)"), out["saddle_nodes"]):
+        print(f"{name:14s} sigma = {sn['sigma']:.10f}, b = {sn['b']:.10f}")
+    if not out["saddle_nodes"]:
+        print("no saddle node: the curve does not fold at this amplitude")
+    print(f"link-1 escape amplitude a = {out['a_escape']:.4g}; weakly nonlinear for "
+          f"a0 <= {out['a_valid']:.4g}")
+    return 0
+
+
 def _build_parser():
     parser = _Parser(prog="flexarm", description=__doc__.splitlines()[0])
     from flexarm import __version__
@@ -63,6 +85,20 @@ def _build_parser():
     p.add_argument("--modes", type=int, default=6, metavar="N", help="number of roots (default 6)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=_cmd_eigen)
+    r = sub.add_parser("resonance", help="3:1 internal resonance coefficients and saddle nodes")
+    _add_parameters(r)
+    r.add_argument("--model", choices=modal.MODELS, default="published",
+                   help="variant of the paper's determinant (default published)")
+    r.add_argument("--a0", type=float, default=0.02, metavar="X",
+                   help="link-1 amplitude a0 [-] (default 0.02)")
+    r.add_argument("--damping", type=float, default=0.1, metavar="X",
+                   help="damping mu2 [-] (default 0.1)")
+    r.add_argument("--epsilon", type=float, default=0.1, metavar="X",
+                   help="bookkeeping parameter epsilon [-] (default 0.1)")
+    r.add_argument("--scaling", type=float, default=0.1, metavar="X",
+                   help="scaling factor r of eq. (33) [-] (default 0.1)")
+    r.add_argument("--json", action="store_true", help="print one JSON object")
+    r.set_defaults(func=_cmd_resonance)
     # Listed for --help; parsed by their own modules (see _DELEGATED).
     sub.add_parser("diff", help="compare two result snapshots cell by cell (flexarm diff -h)",
                    add_help=False)

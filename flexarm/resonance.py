@@ -45,7 +45,10 @@ Everything is nondimensional ``[-]`` unless a unit is given; beam data are in SI
 
 from __future__ import annotations
 
+import json
 import math
+import os
+from pathlib import Path
 
 import numpy as np
 import xarray as xr
@@ -88,6 +91,9 @@ __all__ = [
     "validity_range",
     "initial_state",
     "simulate_sweep",
+    "sweep_state",
+    "write_sweep_state",
+    "read_sweep_state",
     "compare_with_perturbation",
     "escape_check",
 ]
@@ -847,16 +853,22 @@ def simulate_sweep(
         Small parameter and link-2 damping [-].
     state : dict, optional
         ``{"tau": float, "y": [u1, u1', u2, u2']}`` to continue from (the
-        ``final_state`` of a previous chunk); default: ``u1 = eps a0``, rest elsewhere.
+        ``final_state`` of a previous chunk, e.g. via :func:`write_sweep_state` /
+        :func:`read_sweep_state` or :func:`sweep_state`); default: ``u1 = eps a0``,
+        rest elsewhere.  A state with ``"escaped": True`` (a previous chunk escaped)
+        gives all points NaN and ``escaped`` True without integrating.
 
     Returns
     -------
     results : xarray.Dataset
         On dimension ``sigma``: ``b`` (|3 omega coefficient of u2| / eps), ``b_phase``,
         ``a`` (|omega coefficient of u1| / eps), ``k_measured`` (omega coefficient of
-        u2 over that of u1), ``converged``, ``escaped``, ``tau_run``, ``nfev``.
+        u2 over that of u1), ``converged``, ``escaped``, ``tau_run``, ``nfev``.  The
+        attrs (all NetCDF-safe) include the final state as ``final_tau``,
+        ``final_y`` (4 floats) and ``final_escaped`` (0/1): :func:`sweep_state`.
     final_state : dict
-        JSON-ready state to continue the sweep in another job (``escaped`` flag).
+        JSON-ready state to continue the sweep in another job (``escaped`` flag);
+        Python's JSON writes floats exactly, so a chunked sweep continues bit-exactly.
     """
     sig = np.atleast_1d(np.asarray(sigmas, dtype=float))
     if sig.ndim != 1 or not np.all(np.isfinite(sig)):
@@ -891,10 +903,15 @@ def simulate_sweep(
     escaped = np.zeros(n, bool)
     nfev = np.zeros(n, int)
     lost = False
+    prior_escape = bool(state is not None and state.get("escaped", False))
     T1, _ = _link1_period(y, O1, a1)
     if not np.isfinite(T1):
         lost = True  # link 1 is beyond its escape energy
     for i, s in enumerate(sig):
+        if prior_escape:
+            escaped[:] = True    # a previous chunk escaped: nothing left to integrate
+            lost = True
+            break
         if lost:
             escaped[i:] = True
             # integrate once to show (and time) the escape, then stop
@@ -985,7 +1002,7 @@ def simulate_sweep(
             "b": (
                 "sigma",
                 out["b"],
-                {"long_name": "link-2 amplitude at 3 omega / eps (numerical)", "units": "-"},
+                {"long_name": "link-2 amplitude at 3 omega / eps (numerical)", "units": "1"},
             ),
             "b_phase": (
                 "sigma",
@@ -995,21 +1012,23 @@ def simulate_sweep(
             "a": (
                 "sigma",
                 out["a"],
-                {"long_name": "link-1 amplitude at omega / eps", "units": "-"},
+                {"long_name": "link-1 amplitude at omega / eps", "units": "1"},
             ),
             "k_measured": (
                 "sigma",
                 out["k_measured"],
-                {"long_name": "u2/u1 amplitude ratio at omega (k of eq. 51)", "units": "-"},
+                {"long_name": "u2/u1 amplitude ratio at omega (k of eq. 51)", "units": "1"},
             ),
-            "converged": ("sigma", conv, {"long_name": "3 omega coefficient settled to tol"}),
-            "escaped": ("sigma", escaped, {"long_name": "escape detected (|u| beyond bound)"}),
-            "tau_run": ("sigma", out["tau_run"], {"long_name": "integrated time", "units": "-"}),
-            "nfev": ("sigma", nfev, {"long_name": "right-hand-side evaluations"}),
+            "converged": ("sigma", conv, {"long_name": "3 omega coefficient settled to tol",
+                                          "units": "1"}),
+            "escaped": ("sigma", escaped, {"long_name": "escape detected (|u| beyond bound)",
+                                         "units": "1"}),
+            "tau_run": ("sigma", out["tau_run"], {"long_name": "integrated time", "units": "1"}),
+            "nfev": ("sigma", nfev, {"long_name": "right-hand-side evaluations", "units": "1"}),
         },
         coords={
-            "sigma": ("sigma", sig, {"long_name": "detuning sigma", "units": "-"}),
-            "order": ("sigma", np.arange(n), {"long_name": "position in the sweep"}),
+            "sigma": ("sigma", sig, {"long_name": "detuning sigma", "units": "1"}),
+            "order": ("sigma", np.arange(n), {"long_name": "position in the sweep", "units": "1"}),
         },
         attrs={
             "a0": a0,
@@ -1023,7 +1042,49 @@ def simulate_sweep(
         },
     )
     final = {"tau": float(tau), "y": [float(v) for v in y], "escaped": bool(lost and escaped.any())}
+    ds.attrs.update(final_tau=final["tau"], final_y=np.array(final["y"]),
+                    final_escaped=int(final["escaped"]))
     return ds, final
+
+
+def sweep_state(ds):
+    """The final state of a :func:`simulate_sweep` result, from its attrs (also reopened).
+
+    Returns ``{"tau", "y", "escaped"}`` with plain floats/bool, to pass as ``state`` to
+    the next chunk; equal to the ``final_state`` the sweep returned.
+    """
+    try:
+        tau, y, esc = ds.attrs["final_tau"], ds.attrs["final_y"], ds.attrs["final_escaped"]
+    except KeyError as exc:
+        raise ValueError(f"not a simulate_sweep result (no {exc.args[0]!r} attribute)") from None
+    return {"tau": float(tau), "y": [float(v) for v in np.atleast_1d(y)], "escaped": bool(esc)}
+
+
+def write_sweep_state(state, path):
+    """Write a sweep state (``final_state``, :func:`initial_state`) as a small JSON file.
+
+    Floats are written by :func:`json.dumps` (shortest repr, exact round trip); the file
+    is replaced atomically.  ``escaped`` defaults to False.
+    """
+    y = [float(v) for v in state["y"]]
+    if len(y) != 4 or not all(math.isfinite(v) for v in y):
+        raise ValueError("state['y'] must be 4 finite numbers")
+    out = {"tau": float(state["tau"]), "y": y, "escaped": bool(state.get("escaped", False))}
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps(out, indent=1, sort_keys=True) + "\n")
+    os.replace(tmp, path)
+    return path
+
+
+def read_sweep_state(path):
+    """Read a state written by :func:`write_sweep_state` (``{"tau", "y", "escaped"}``)."""
+    d = json.loads(Path(path).read_text())
+    y = [float(v) for v in d["y"]]
+    if len(y) != 4 or not all(math.isfinite(v) for v in y):
+        raise ValueError(f"{path}: 'y' must be 4 finite numbers")
+    return {"tau": float(d["tau"]), "y": y, "escaped": bool(d.get("escaped", False))}
 
 
 def _run_until_escape(
@@ -1199,26 +1260,28 @@ def frequency_response(coeffs=None, *, a0=DEFAULT_A0, mu2=DEFAULT_DAMPING,
             return nan
         return float(abs(m["f"]) / (abs(m["K"]) * p["b"] ** 2))
 
-    scal = lambda v, ln: ((), float(v), {"long_name": ln, "units": "-"})  # noqa: E731
+    scal = lambda v, ln: ((), float(v), {"long_name": ln, "units": "1"})  # noqa: E731
     data = {
         "sigma": ("point", st["sigma"],
                   {"long_name": "detuning sigma (3 Omega1 = Omega2 + eps^2 sigma)",
-                                         "units": "-"}),
+                                         "units": "1"}),
         "b": ("point", st["b"], {"long_name": "link-2 amplitude b (u2 at 3 omega = eps b)",
-                                 "units": "-"}),
+                                 "units": "1"}),
         "phi": ("point", st["phi"],
                 {"long_name": "phase varphi of eqs. (57)-(58)", "units": "rad"}),
         "theta": ("point", theta, {"long_name": "curve parameter (b = b_max sin theta)",
                                    "units": "rad"}),
-        "stable": ("point", stable, {"long_name": "asymptotically stable (Jacobian eigenvalues)"}),
-        "saddle_node": ("point", is_sn, {"long_name": "saddle-node (jump) point"}),
-        "branch": ("point", branch, {"long_name": "0 lower stable, 1 unstable, 2 upper stable"}),
+        "stable": ("point", stable, {"long_name": "asymptotically stable (Jacobian eigenvalues)",
+                                     "units": "1"}),
+        "saddle_node": ("point", is_sn, {"long_name": "saddle-node (jump) point", "units": "1"}),
+        "branch": ("point", branch, {"long_name": "0 lower stable, 1 unstable, 2 upper stable",
+                                     "units": "1"}),
         "det_jacobian": ("point", st["det"], {"long_name": "det of the slow-flow Jacobian",
-                                              "units": "-"}),
+                                              "units": "1"}),
         "eig_max_real": ("point", eig_max, {"long_name": "largest real part of the Jacobian's "
-                                            "eigenvalues", "units": "-"}),
+                                            "eigenvalues", "units": "1"}),
         "beyond_escape": ("point", st["b"] > esc_b,
-                          {"long_name": "eps b beyond link 2's escape amplitude"}),
+                          {"long_name": "eps b beyond link 2's escape amplitude", "units": "1"}),
         "sigma_jump_up": scal(up["sigma"] if up else nan, "sigma of the jump-up saddle node (B)"),
         "b_jump_up": scal(up["b"] if up else nan, "b at the jump-up saddle node (B)"),
         "b_jump_up_to": scal(target(up), "b on the upper branch after the jump up"),
@@ -1237,7 +1300,8 @@ def frequency_response(coeffs=None, *, a0=DEFAULT_A0, mu2=DEFAULT_DAMPING,
                  a_escape=esc_a, b_escape=esc_b, link1_beyond_escape=int(a0 >= esc_a),
                  a_valid=a_valid, weakly_nonlinear=int(a0 <= a_valid),
                  source="paper eqs. (57)-(58), SPEC section 6")
-    return xr.Dataset(data, coords={"point": np.arange(theta.size)}, attrs=attrs)
+    point = ("point", np.arange(theta.size), {"long_name": "index along the curve", "units": "1"})
+    return xr.Dataset(data, coords={"point": point}, attrs=attrs)
 
 
 _PARAM_QUANTITIES = ("alpha_m1", "alpha_m2", "alpha_M", "alpha_L", "chi")
@@ -1307,15 +1371,21 @@ def frequency_response_family(vary, values, *, base=None, alpha1=None, alpha3=No
         sigma_range = (min(w[0] for w in wins), max(w[1] for w in wins))
     curves = [frequency_response(c, a0=aa, mu2=mm, epsilon=epsilon, n_points=n_points,
                                  sigma_range=sigma_range) for c, aa, mm in per]
+    # combine_attrs="override" keeps the variables' long_name/units (from the first
+    # curve; they are the same for all); the dataset attrs are replaced below.
     ds = xr.concat(curves, dim=vary, data_vars="all", coords="minimal", compat="override",
-                   combine_attrs="drop")
-    ds = ds.assign_coords({vary: (vary, vals, {"long_name": vary, "units": "-"})})
-    for n in COEFFICIENTS:
-        ds[n] = (vary, np.array([float(cu.attrs[n]) for cu in curves]), {"units": "-"})
-    for n in ("a_escape", "a_valid"):
-        ds[n] = (vary, np.array([float(cu.attrs[n]) for cu in curves]), {"units": "-"})
-    ds["a0"] = (vary, np.array([aa for _, aa, _ in per]), {"units": "-"})
-    ds["mu2"] = (vary, np.array([mm for _, _, mm in per]), {"units": "-"})
+                   combine_attrs="override")
+    ds = ds.assign_coords({vary: (vary, vals, {"long_name": f"{vary} (varied)", "units": "1"})})
+    per_curve = {n: f"coefficient {n} of eqs. (31)-(32), (56)-(58)" for n in COEFFICIENTS}
+    per_curve.update(a_escape="link-1 escape amplitude / eps",
+                     a_valid="largest a0 of the weakly nonlinear range (validity_range)")
+    per_curve = {n: (np.array([float(cu.attrs[n]) for cu in curves]), ln)
+                 for n, ln in per_curve.items()}
+    per_curve["a0"] = (np.array([aa for _, aa, _ in per]), "link-1 amplitude a0")
+    per_curve["mu2"] = (np.array([mm for _, _, mm in per]), "link-2 damping mu2")
+    for n, (v, ln) in per_curve.items():
+        if n != vary:                           # the varied one is the coordinate
+            ds[n] = (vary, v, {"long_name": ln, "units": "1"})
     ds.attrs = {"vary": vary, "epsilon": float(epsilon), "convention": _CONVENTION,
                 "base": repr({n: float(base.get(n, 1.0)) for n in _PARAM_QUANTITIES}),
                 "alpha1_override": "none" if alpha1 is None else float(alpha1),
@@ -1503,10 +1573,11 @@ def compare_with_perturbation(results, coeffs, *, a0=None, mu2=None):
     bp = np.take_along_axis(cand, j[:, None], -1)[:, 0]
     out = results.copy()
     out["b_perturbation"] = ("sigma", bp, {"long_name": "nearest stable b of eqs. (57)-(58)",
-                                           "units": "-"})
+                                           "units": "1"})
     out["relative_error"] = ("sigma", (bn - bp) / bp, {"long_name": "(b - b_pert) / b_pert",
-                                                       "units": "-"})
-    out["n_stable"] = ("sigma", stable.sum(-1), {"long_name": "stable perturbation states"})
+                                                       "units": "1"})
+    out["n_stable"] = ("sigma", stable.sum(-1), {"long_name": "stable perturbation states",
+                                                   "units": "1"})
     shift = float(detuning_error(a0, coeffs, epsilon=float(results.attrs["epsilon"])))
     roots_s, stable_s = steady_amplitudes(sig + shift, coeffs, a=a0, mu2=mu2)
     cand_s = np.where(stable_s, roots_s, np.nan)
@@ -1516,10 +1587,10 @@ def compare_with_perturbation(results, coeffs, *, a0=None, mu2=None):
     bps = np.take_along_axis(cand_s, j_s[:, None], -1)[:, 0]
     out["b_perturbation_shifted"] = (
         "sigma", bps, {"long_name": "nearest stable b of (57)-(58) at sigma + detuning_error",
-                       "units": "-"})
+                       "units": "1"})
     out["relative_error_shifted"] = ("sigma", (bn - bps) / bps,
                                      {"long_name": "(b - b_pert_shifted) / b_pert_shifted",
-                                      "units": "-"})
+                                      "units": "1"})
     out.attrs["detuning_error"] = shift
     return out
 

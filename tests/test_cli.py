@@ -68,3 +68,22 @@ def test_module_invocation():
     res = subprocess.run([sys.executable, "-m", "flexarm", "eigen", "--modes", "1", "--json"],
                          capture_output=True, text=True, check=True)
     assert len(json.loads(res.stdout)["beta_bar"]) == 1
+
+
+def test_resonance_json(capsys):
+    code, out, err = run(capsys, "resonance", "--json")
+    assert code == 0 and err == ""
+    obj = json.loads(out)
+    for key in ("Omega1", "Omega2", "alpha1", "alpha2", "alpha3", "k", "Gamma"):
+        assert isinstance(obj[key], float)
+    assert obj["Omega2"] / obj["Omega1"] == pytest.approx(2.989, abs=5e-4)    # SPEC section 6
+    sn = obj["saddle_nodes"]
+    assert len(sn) == 2 and set(sn[0]) == {"sigma", "b"}
+    assert sn[0]["sigma"] > sn[1]["sigma"] and sn[0]["b"] < sn[1]["b"]     # jump-up first
+
+
+def test_resonance_plain_and_errors(capsys):
+    code, out, _ = run(capsys, "resonance", "--alpha-m2", "1.5")
+    assert code == 0 and "jump-up (B)" in out and "jump-down (E)" in out
+    code, out, err = run(capsys, "resonance", "--damping", "-1")
+    assert code == 2 and out == "" and "mu2" in err

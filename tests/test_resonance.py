@@ -439,3 +439,89 @@ def test_modal_constants_used():
     bb = modal.eigenvalues(1, 2.0, 1, 1, 1, n_modes=1)[0]
     assert float(c["beta_bar"]) == pytest.approx(float(bb), abs=1e-12)
     assert float(c["Omega1"]) == pytest.approx(float(bb) ** 2, rel=1e-12)
+
+
+# --- NetCDF-readiness (the workflow stores every dataset; chunks pass a JSON state) ----
+
+
+def _fast_sweep(coeffs, sigmas, **kw):
+    # short windows: structure and bookkeeping, not accuracy (unconverged is fine)
+    return res.simulate_sweep(sigmas, coeffs, a0=A0, mu2=MU2, window_periods=4,
+                              min_windows=1, max_windows=2, **kw)
+
+
+def _roundtrip(ds, path):
+    import xarray as xr
+
+    ds.to_netcdf(path, engine="netcdf4")
+    with xr.open_dataset(path) as back:
+        return back.load()
+
+
+def _check_metadata_and_equal(ds, back):
+    for v in ds.variables:
+        assert "units" in ds[v].attrs and "long_name" in ds[v].attrs, v
+        assert back[v].attrs["units"] == ds[v].attrs["units"], v
+        assert back[v].dtype == ds[v].dtype, v
+        np.testing.assert_array_equal(back[v].values, ds[v].values, err_msg=v)
+    for k, a in ds.attrs.items():
+        assert isinstance(a, (str, int, float, np.integer, np.floating, list, np.ndarray)), k
+        np.testing.assert_array_equal(np.asarray(back.attrs[k]), np.asarray(a), err_msg=k)
+
+
+def test_datasets_roundtrip_netcdf(coeffs, curve, tmp_path):
+    fam = res.frequency_response_family("alpha1", [2500.0, 4000.0], a0=A0, mu2=MU2,
+                                        n_points=64)
+    sweep, _ = _fast_sweep(coeffs, [1.5, 2.3])
+    cmp = res.compare_with_perturbation(sweep, coeffs)
+    for name, ds in (("curve", curve), ("family", fam), ("sweep", sweep), ("compare", cmp)):
+        back = _roundtrip(ds, tmp_path / f"{name}.nc")
+        _check_metadata_and_equal(ds, back)
+    assert fam["alpha1"].attrs["long_name"] == "alpha1 (varied)"
+    assert "a0" in fam and "mu2" in fam and fam.a0.dims == ("alpha1",)
+
+
+def test_families_keep_variable_metadata():
+    # every varied quantity, including the ones that are also variables (alpha1, a0, mu2)
+    for vary, vals in (("chi", [0.75, 1.25]), ("mu2", [0.09, 0.11]), ("a0", [0.018, 0.02])):
+        fam = res.frequency_response_family(vary, vals, a0=A0, mu2=MU2, n_points=32)
+        for v in fam.variables:
+            assert fam[v].attrs.get("units") and fam[v].attrs.get("long_name"), (vary, v)
+        np.testing.assert_array_equal(fam[vary].values, vals)
+
+
+def test_trend_table_on_reopened_datasets(curve, tmp_path):
+    fams = {key: res.frequency_response_family(st["vary"], st["values"], a0=st["a0"],
+                                               mu2=st["mu2"], n_points=64)
+            for key, st in res.DEFAULT_FIGURE_STUDIES.items() if st.get("vary")}
+    fresh = res.trend_table(fams, typical=curve)
+    back = {k: _roundtrip(ds, tmp_path / f"{k}.nc") for k, ds in fams.items()}
+    reopened = res.trend_table(back, typical=_roundtrip(curve, tmp_path / "fig8.nc"))
+    assert json.dumps(reopened, sort_keys=True) == json.dumps(fresh, sort_keys=True)
+    assert len(reopened) == 8
+
+
+def test_sweep_state_roundtrips_through_json_and_attrs(coeffs, tmp_path):
+    whole, final = _fast_sweep(coeffs, [1.5, 2.3])
+    assert res.sweep_state(whole) == final
+    assert res.sweep_state(_roundtrip(whole, tmp_path / "w.nc")) == final
+    # chunked as the workflow does: final state of chunk 1 -> JSON file -> chunk 2
+    first, f1 = _fast_sweep(coeffs, [1.5])
+    path = res.write_sweep_state(f1, tmp_path / "state" / "chunk0.json")
+    st = res.read_sweep_state(path)
+    assert st == f1 and json.loads(path.read_text())["y"] == f1["y"]      # exact floats
+    second, f2 = _fast_sweep(coeffs, [2.3], state=st)
+    assert float(first.b[0]) == float(whole.b[0])
+    # link 1's period is re-measured at the chunk start: equal to integration accuracy
+    assert float(second.b[0]) == pytest.approx(float(whole.b[1]), rel=1e-9)
+    assert f2["tau"] == pytest.approx(final["tau"], rel=1e-9)
+    # initial_state is a valid state file too; an escaped state stops the next chunk
+    res.write_sweep_state(res.initial_state(1.5, coeffs, a0=A0, mu2=MU2), tmp_path / "i.json")
+    assert res.read_sweep_state(tmp_path / "i.json")["escaped"] is False
+    esc, fe = _fast_sweep(coeffs, [2.4, 2.5], state={**f2, "escaped": True})
+    assert bool(esc.escaped.all()) and np.all(np.isnan(esc.b.values)) and fe["escaped"]
+    assert esc.attrs["final_escaped"] == 1
+    with pytest.raises(ValueError):
+        res.write_sweep_state({"tau": 0.0, "y": [0.0, float("nan"), 0.0, 0.0]}, tmp_path / "x")
+    with pytest.raises(ValueError):
+        res.sweep_state(first.drop_attrs())
