@@ -8,6 +8,7 @@ configfile: "config/config.yaml"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/eigen.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/resonance.smk"
 include: "workflow/rules/snapshot.smk"
 include: "workflow/rules/report.smk"
 

@@ -77,3 +77,67 @@ static_deflection:
     - {label: "E1 I1 > E2 I2", E1: 2.0e+11, E2: 1.0e+11}
     - {label: "E1 I1 = E2 I2", E1: 2.0e+11, E2: 2.0e+11}
     - {label: "E1 I1 < E2 I2", E1: 1.0e+11, E2: 2.0e+11}
+
+# Figures 8-15: the 3:1 internal resonance (SPEC section 6). The paper gives no values for
+# its curves; these are chosen to show the phenomena and the report says so.
+resonance:
+  model: published
+  scaling: 0.1
+  epsilon: 0.1
+  a0: 0.02
+  damping: 0.1
+  note: >-
+    The paper's u1(0) = 0.1 means a0 = 1 in the convention u1 = epsilon a cos (P = (a/2)
+    e^{i phi}), ten times link 1's escape amplitude with the computed alpha1; a0 = 0.02 is
+    the largest round value inside the weakly nonlinear range of every curve and still gives
+    two saddle nodes. Damping mu2 = 0.1 as in the paper.
+  figures:
+    fig8:
+      title: Fig. 8
+      caption: A typical frequency response characteristics for link 2
+      note: All parameters 1; B is the jump-up, E the jump-down saddle node.
+    fig9:
+      title: Fig. 9
+      caption: Effect of nondimensional payload mass on frequency response curve of second link
+      vary: alpha_m2
+      values: [0.5, 1.0, 1.5, 2.0]
+      note: Coefficients recomputed for each value.
+    fig10:
+      title: Fig. 10
+      caption: Effect of nondimensional mass density on frequency response curve of second link
+      vary: alpha_M
+      values: [0.75, 1.0, 1.25, 1.5]
+      note: alpha_M = 0.5 bends the curve back to sigma = 0.5 and is left out for legibility (the trend is the same).
+    fig11:
+      title: Fig. 11
+      caption: Effect of flexural ratio on frequency response curve of second link
+      vary: chi
+      values: [0.75, 1.0, 1.25, 1.5]
+      note: chi = 0.5 has no saddle node at a0 = 0.02.
+    fig12:
+      title: Fig. 12
+      caption: Effect of geometric nonlinearity due to axial stretching (alpha1) of second link on frequency response characteristics
+      vary: alpha1
+      values: [2500.0, 3000.0, 3500.0, 4000.0]
+      note: alpha1 set directly around its computed value 3374.6.
+    fig13:
+      title: Fig. 13
+      caption: Effect of geometric nonlinearity due to axial stretching alpha3 of second link on frequency response characteristics
+      vary: alpha3
+      values: [50.0, 100.0, 150.0, 200.0]
+      note: alpha3 set directly around its computed value 93.6.
+    fig14:
+      title: Fig. 14
+      caption: Effect of damping on frequency response curve of second link
+      vary: mu2
+      values: [0.08, 0.09, 0.1, 0.11, 0.12]
+      note: '"Slight" changes, +-20 % about the paper''s 0.1.'
+    fig15:
+      title: Fig. 15
+      caption: Effect of amplitude of link 1 on frequency response curve of second link
+      vary: a0
+      values: [0.016, 0.018, 0.02, 0.022]
+      note: All inside the weakly nonlinear range (a0 <= 0.023).
+  check:
+    sigma: {start: 0.8, stop: 3.2, num: 25}
+    sigmas_per_job: 5

@@ -188,3 +188,89 @@ def continuum_difference(ds, paper_model="published"):
     })
     out.attrs = _attrs(varies=ds.attrs.get("varies", ""), paper_model=paper_model)
     return out
+
+
+# --- 3:1 internal resonance (Figs. 8-15, numerical check) -------------------------------
+
+
+def resonance_options(rcfg):
+    """Keyword arguments of :func:`flexarm.resonance.coefficients` from the config."""
+    beam = rcfg["beam"]
+    return {"model": rcfg["model"], "scaling": rcfg["scaling"],
+            "area_over_inertia1": 12.0 / beam["h1"] ** 2,
+            "area_over_inertia2": 12.0 / beam["h2"] ** 2,
+            "length1": beam["L1"], "length2": beam["L2"]}
+
+
+def resonance_figure_dataset(rcfg, fig):
+    """One frequency-response figure: a single curve (``vary`` empty) or a family."""
+    from flexarm import resonance
+
+    opts = resonance_options(rcfg)
+    common = dict(a0=rcfg["a0"], mu2=rcfg["damping"], epsilon=rcfg["epsilon"],
+                  n_points=rcfg["n_points"])
+    if not fig["vary"]:
+        ds = resonance.frequency_response(resonance.coefficients(**opts), **common)
+    else:
+        ds = resonance.frequency_response_family(fig["vary"], fig["values"],
+                                                 coefficient_options=opts, **common)
+    ds.attrs["flexarm_version"] = flexarm.__version__
+    return ds
+
+
+def resonance_sweep_chunk(rcfg, sigmas, *, direction, state=None):
+    """Integrate one chunk of the up- or down-sweep (a job of the numerical check).
+
+    The first chunk starts on the perturbation solution's lower (up-sweep) or upper
+    (down-sweep) branch at its first detuning; later chunks continue from ``state``.
+    Returns ``(dataset, final_state)``.
+    """
+    from flexarm import resonance
+
+    coeffs = resonance.coefficients(**resonance_options(rcfg))
+    kw = dict(a0=rcfg["a0"], mu2=rcfg["damping"], epsilon=rcfg["epsilon"])
+    if state is None:
+        state = resonance.initial_state(sigmas[0], coeffs,
+                                        branch="lower" if direction == "up" else "upper", **kw)
+    ds, final = resonance.simulate_sweep(sigmas, coeffs, state=state, **kw)
+    ds.attrs.update(direction=direction, flexarm_version=flexarm.__version__)
+    return ds, final
+
+
+def resonance_check_dataset(rcfg, up_chunks, down_chunks):
+    """Merge the sweep chunks and set them against the perturbation curve.
+
+    Returns ``(check, curve)``: ``check`` has dims ``direction`` (up, down) and ``sigma``
+    (ascending) with the integrated ``b``, the perturbation ``b_perturbation`` and their
+    relative errors; its attrs hold the escape check from the paper's stated initial state
+    (u1(0) = 0.1) and the validity range. ``curve`` is the perturbation curve over the
+    sweep's range.
+    """
+    from flexarm import resonance
+
+    coeffs = resonance.coefficients(**resonance_options(rcfg))
+    parts = []
+    for direction, chunks in (("up", up_chunks), ("down", down_chunks)):
+        ds = xr.concat(chunks, dim="sigma", data_vars="all", coords="different",
+                       compat="equals", join="outer", combine_attrs="override")
+        ds = resonance.compare_with_perturbation(ds, coeffs).sortby("sigma")
+        for k in [k for k in ds.attrs if k.startswith("final_")]:
+            del ds.attrs[k]
+        parts.append(ds.expand_dims(direction=[direction]))
+    check = xr.concat(parts, dim="direction", data_vars="all", coords="minimal",
+                      compat="override", join="outer", combine_attrs="override")
+    check["direction"].attrs.update(long_name="sweep direction", units="1")
+    esc = resonance.escape_check(coeffs, u1_0=resonance.PAPER_U1_0, epsilon=rcfg["epsilon"],
+                                 mu2=rcfg["damping"])
+    valid = resonance.validity_range(coeffs, mu2=rcfg["damping"], epsilon=rcfg["epsilon"])
+    check.attrs.update({f"paper_{k}": (int(v) if isinstance(v, bool) else v)
+                        for k, v in esc.items() if v is not None})
+    check.attrs.update({k: v for k, v in valid.items()})
+    check.attrs["detuning_error"] = float(resonance.detuning_error(rcfg["a0"], coeffs,
+                                                                   epsilon=rcfg["epsilon"]))
+    check.attrs["flexarm_version"] = flexarm.__version__
+    sig = check.sigma.values
+    curve = resonance.frequency_response(coeffs, a0=rcfg["a0"], mu2=rcfg["damping"],
+                                         epsilon=rcfg["epsilon"], n_points=rcfg["n_points"],
+                                         sigma_range=(float(sig.min()), float(sig.max())))
+    return check, curve

@@ -289,3 +289,95 @@ def continuum_context(items, figure):
             statement.append({"mode": m + 1, "lo": _pct(lo), "hi": _pct(hi), "median": _pct(med),
                               "side": side, "npoints": rel.shape[0]})
     return {"studies": studies, "figure": figure, "statement": statement}
+
+
+_RES_SYMBOL = {"alpha1": "α<sub>1</sub>", "alpha3": "α<sub>3</sub>", "mu2": "μ<sub>2</sub>",
+               "a0": "a<sub>0</sub>"}
+
+
+def _fmt_list(values, digits=4):
+    return ", ".join(f"{v:.{digits}g}" for v in values)
+
+
+def resonance_context(rcfg, figures, check=None, curve=None, check_figure=None):
+    """Figs. 8-15, the trend table and the numerical check, from this run's datasets.
+
+    ``figures`` is a list of (name, figure config, dataset, relative figure path).
+    """
+    from flexarm import resonance
+
+    typical, families, figs = None, {}, []
+    for name, fcfg, ds, path in figures:
+        m = resonance.curve_metrics(ds)
+        vary = fcfg["vary"]
+        if vary:
+            families[name] = ds
+            values = [float(v) for v in ds[vary].values]
+        else:
+            typical = typical if typical is not None else ds
+            values = [None]
+        rows = []
+        for i, v in enumerate(values):
+            rows.append({"value": "—" if v is None else f"{v:g}",
+                         "b_peak": f"{m['b_peak'][i]:.4f}",
+                         "sigma_peak": f"{m['sigma_peak'][i]:.3f}",
+                         "up": f"{m['sigma_jump_up'][i]:.3f}",
+                         "down": f"{m['sigma_jump_down'][i]:.3f}",
+                         "length": f"{m['jump_length'][i]:.3f}"})
+        figs.append({"id": f"resonance-{name}", "title": fcfg["title"], "caption": fcfg["caption"],
+                     "note": fcfg["note"], "figure": path,
+                     "vary": _RES_SYMBOL.get(vary, symbol(vary)) if vary else "",
+                     "grid": _fmt_list(values) if vary else "", "rows": rows})
+    trends = []
+    for row in resonance.trend_table(families, typical=typical):
+        measured = "; ".join(f"{k} = {_fmt_list(v, 3)}" for k, v in row["measured"].items())
+        trends.append({"figure": row["figure"], "trend": row["trend"], "measured": measured,
+                       "grid": _fmt_list(row["values"]) if row["values"] else "",
+                       "elasticity": (f"{row['elasticity']:+.2f}" if row["elasticity"] is not None
+                                      else ""),
+                       "holds": row["holds"], "note": row["note"]})
+    coeffs = {}
+    if typical is not None:
+        coeffs = {k: f"{float(typical.attrs[k]):.6g}" for k in resonance.COEFFICIENTS
+                  if k in typical.attrs}
+        coeffs["ratio"] = f"{float(typical.attrs['Omega2']) / float(typical.attrs['Omega1']):.4f}"
+    out = {"note": rcfg["note"], "figures": figs, "trends": trends, "coeffs": coeffs,
+           "a0": f"{rcfg['a0']:g}", "damping": f"{rcfg['damping']:g}",
+           "epsilon": f"{rcfg['epsilon']:g}", "scaling": f"{rcfg['scaling']:g}",
+           "n_fail": sum(not t["holds"] for t in trends), "check": None}
+    if check is not None:
+        a = check.attrs
+        rows = []
+        for j, s in enumerate(check.sigma.values):
+            def cell(direction, var, fmt="{:.4f}"):
+                v = float(check[var].sel(direction=direction).values[j])
+                return "—" if not np.isfinite(v) else fmt.format(v)
+            rows.append({"sigma": f"{s:.2f}", "up": cell("up", "b"), "down": cell("down", "b"),
+                         "pert_up": cell("up", "b_perturbation"),
+                         "pert_down": cell("down", "b_perturbation"),
+                         "err_up": cell("up", "relative_error", "{:+.1%}"),
+                         "err_down": cell("down", "relative_error", "{:+.1%}"),
+                         "errs_up": cell("up", "relative_error_shifted", "{:+.1%}"),
+                         "errs_down": cell("down", "relative_error_shifted", "{:+.1%}")})
+        err = np.abs(check.relative_error.values)
+        errs = np.abs(check.relative_error_shifted.values)
+        out["check"] = {
+            "title": rcfg["check"]["title"], "figure": check_figure, "rows": rows,
+            "max_err": f"{np.nanmax(err):.1%}", "median_err": f"{np.nanmedian(err):.1%}",
+            "max_errs": f"{np.nanmax(errs):.1%}",
+            "n_escaped": int(check.escaped.values.sum()),
+            "n_unconverged": int((~check.converged.values.astype(bool)).sum()),
+            "n": int(check.b.size),
+            "a_escape": f"{float(a['a_escape']):.4g}", "a_valid": f"{float(a['a_valid']):.4g}",
+            "u1_escape": f"{float(a['paper_u1_escape']):.4g}",
+            "u1_valid": f"{float(a['a_valid']) * rcfg['epsilon']:.4g}",
+            "paper_u1": f"{float(a['paper_u1_0']):g}",
+            "paper_ratio": f"{float(a['paper_u1_0']) / float(a['paper_u1_escape']):.1f}",
+            "paper_escaped": bool(a.get("paper_escaped", 0)),
+            "paper_tau": (f"{float(a['paper_tau_escape']):.3g}" if "paper_tau_escape" in a
+                          else None),
+            "b_escape": f"{float(a['b_escape']):.4g}",
+            "shift": (f"{-float(check.attrs['detuning_error']):+.3f}"
+                      if "detuning_error" in check.attrs else None),
+        }
+    return out

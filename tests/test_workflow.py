@@ -22,6 +22,13 @@ SMALL = {
     },
     "mode_shapes": {"figA": {"vary": ["chi"], "values": [0.5, 2], "n_modes": 2,
                              "title": "Fig. A", "note": "Chosen for the test."}},
+    # a short sweep of the numerical check: two jobs per direction, one detuning each
+    "resonance": {"n_points": 81,
+                  "figures": {"f8": {"title": "Fig. 8"},
+                              "f9": {"title": "Fig. 9", "vary": "alpha_m2",
+                                     "values": [0.5, 1.0]}},
+                  "check": {"sigma": {"start": 1.5, "stop": 1.6, "num": 2},
+                            "sigmas_per_job": 1}},
 }
 
 
@@ -85,15 +92,24 @@ def test_merged_study_and_report(built):
     assert 'src="figures/study-table3.svg"' in html
     assert (built / "results" / "report" / "figures" / "study-sweep.svg").exists()
     assert str(built) not in html                      # no absolute paths in the result
-    for fig in ("shapes-figA", "static_deflection", "continuum"):
+    for fig in ("shapes-figA", "static_deflection", "continuum", "resonance-f8", "resonance-f9",
+                "resonance-check"):
         assert f'src="figures/{fig}.svg"' in html
         assert (built / "results" / "report" / "figures" / f"{fig}.svg").stat().st_size > 1000
     assert "Chosen for the test." in html and "Paper model vs. continuum model" in html
+    assert "Trends stated in the paper, measured" in html and "peak amplitude falls" in html
+    # the sweep ran as chained jobs: chunk 1 continued from chunk 0's state
+    for d in ("up", "down"):
+        assert (built / "results" / "resonance" / f"sweep-{d}" / "0001.json").exists()
+    with xr.open_dataset(built / "results" / "figures" / "resonance-check.nc") as ds:
+        assert dict(ds.sizes) == {"direction": 2, "sigma": 2}
+        assert float(abs(ds.relative_error).max()) < 0.1
     with xr.open_dataset(built / "results" / "figures" / "shapes-figA.nc") as ds:
         assert dict(ds.sizes) == {"curve": 2, "mode": 2, "position": 202}
         assert list(ds.parameter_value.values) == [0.5, 2.0]
     manifest = (built / "results" / "snapshot" / "manifest.json").read_text()
     for name in ("figure.shapes-figA", "figure.static_deflection", "figure.continuum-table3",
+                 "figure.resonance-f8", "figure.resonance-f9", "figure.resonance-check",
                  "study.sweep", "table.table3"):
         assert f'"{name}"' in manifest
 

@@ -3,6 +3,8 @@
 # naming the key, the value and what is allowed.
 from pathlib import Path
 
+import numpy as np
+
 from snakemake.utils import validate
 
 from flexarm import config as fxconfig
@@ -19,7 +21,7 @@ except fxconfig.ConfigError as exc:
 validate(config, schema="../schemas/config.schema.yaml")
 
 CONFIG_HASH = fxconfig.config_hash(CFG)
-STUDIES = sorted(CFG["studies"])
+STUDIES = list(CFG["studies"])  # config order: the report follows it
 
 
 def chunk_ids(study):

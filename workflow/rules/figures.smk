@@ -1,7 +1,7 @@
 # Figures 3-7 and the comparison with the continuum arm: a dataset per figure (NetCDF,
 # under results/figures/), then a plot of it (local rules).
 
-SHAPE_FIGURES = sorted(CFG["mode_shapes"])
+SHAPE_FIGURES = list(CFG["mode_shapes"])
 CONTINUUM_STUDIES = [
     s for s in STUDIES if {"published", "continuum"} <= set(CFG["studies"][s]["models"])
 ]

@@ -152,7 +152,126 @@ properties:
         type: integer
         minimum: 1
         default: 8
+  resonance:
+    description: >-
+      The 3:1 internal resonance (Figs. 8-15, SPEC section 6): coefficients, frequency
+      responses and the direct-integration check. The paper gives no values for its curves:
+      they are chosen here and the report says so.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      model:
+        description: Variant of the paper's determinant behind the mode shapes.
+        type: string
+        enum: [published, consistent]
+        default: published
+      scaling:
+        description: Scaling factor r of the assumed modes (eq. 33) [-].
+        type: number
+        exclusiveMinimum: 0
+        default: 0.1
+      epsilon:
+        description: Small parameter epsilon of the expansion [-].
+        type: number
+        exclusiveMinimum: 0
+        default: 0.1
+      a0:
+        description: Link-1 amplitude a0 of the frequency responses [-] (u1 = epsilon a cos).
+        type: number
+        exclusiveMinimum: 0
+        default: 0.02
+      damping:
+        description: Damping mu2 of link 2 [-].
+        type: number
+        exclusiveMinimum: 0
+        default: 0.1
+      beam:
+        description: The links' thickness [m] (A/I = 12/h^2) and length [m].
+        type: object
+        additionalProperties: false
+        default: {h1: 0.003, h2: 0.003, L1: 0.35, L2: 0.35}
+        properties:
+          h1: {description: "Thickness of link 1 [m].", type: number, exclusiveMinimum: 0, default: 0.003}
+          h2: {description: "Thickness of link 2 [m].", type: number, exclusiveMinimum: 0, default: 0.003}
+          L1: {description: "Length of link 1 [m].", type: number, exclusiveMinimum: 0, default: 0.35}
+          L2: {description: "Length of link 2 [m].", type: number, exclusiveMinimum: 0, default: 0.35}
+      n_points:
+        description: Points along each frequency-response curve.
+        type: integer
+        minimum: 11
+        default: 401
+      note:
+        description: Why a0 and the damping were chosen (shown in the report).
+        type: string
+        default: ""
+      figures:
+        description: Frequency-response figures, keyed by name (fig8 ... fig15).
+        type: object
+        default: {}
+        propertyNames:
+          pattern: "^[A-Za-z][A-Za-z0-9_]*$"
+        additionalProperties:
+          $ref: "#/$defs/resonance_figure"
+      check:
+        description: Direct integration of eqs. (31)-(32) over a sweep of detuning.
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          enabled:
+            description: Run the check (about two minutes of solver jobs).
+            type: boolean
+            default: true
+          title:
+            description: Heading in the report.
+            type: string
+            default: Numerical check of the perturbation result
+          sigma:
+            description: Detuning grid {start, stop, num}, swept up and down.
+            type: object
+            additionalProperties: false
+            default: {start: 0.8, stop: 3.2, num: 25}
+            properties:
+              start: {description: First detuning., type: number, default: 0.8}
+              stop: {description: Last detuning., type: number, default: 3.2}
+              num: {description: Number of detunings., type: integer, minimum: 2, default: 25}
+          sigmas_per_job:
+            description: Detunings integrated by one job (a sweep continues from job to job).
+            type: integer
+            minimum: 1
+            default: 5
 $defs:
+  resonance_figure:
+    type: object
+    additionalProperties: false
+    required: [title]
+    properties:
+      title:
+        description: Heading of the figure (e.g. Fig. 9).
+        type: string
+      caption:
+        description: Caption (the paper's).
+        type: string
+        default: ""
+      note:
+        description: Why these values were chosen (shown in the report).
+        type: string
+        default: ""
+      vary:
+        description: >-
+          Quantity varied, one curve per value ("" - a single curve): a parameter (the
+          coefficients are recomputed), alpha1 or alpha3 (set directly), mu2 (damping) or
+          a0 (link-1 amplitude).
+        type: string
+        enum: ["", alpha_m1, alpha_m2, alpha_M, alpha_L, chi, alpha1, alpha3, mu2, a0]
+        default: ""
+      values:
+        description: Values of the varied quantity.
+        type: array
+        default: []
+        items:
+          type: number
   shape_figure:
     type: object
     additionalProperties: false

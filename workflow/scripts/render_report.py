@@ -6,7 +6,7 @@ import xarray as xr
 
 from flexarm.compare import load_errata, summary_counts
 from flexarm.report import (changes_context, continuum_context, errata_context, provenance, render,
-                            shapes_context, static_context, study_context)
+                            resonance_context, shapes_context, static_context, study_context)
 from flexarm.workflow import logged
 
 
@@ -19,7 +19,7 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
     sm = snakemake  # noqa: F821
     cfg = sm.params.cfg
     out = Path(sm.output.index)
-    names = sorted(cfg["studies"])
+    names = list(cfg["studies"])
     studies = {n: {"cfg": cfg["studies"][n], "ds": _open(p)} for n, p in zip(names, sm.input.studies)}
     comparisons = {Path(p).stem: _open(p) for p in sm.input.tables}
     def rel(path):
@@ -48,6 +48,13 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
                                   cfg["mode_shapes"][Path(p).stem.removeprefix("shapes-")],
                                   _open(p), rel(f))
                    for p, f in zip(sm.input.shapes, sm.input.shape_figures)],
+        "resonance": resonance_context(
+            cfg["resonance"],
+            [(Path(p).stem.removeprefix("resonance-"),
+              cfg["resonance"]["figures"][Path(p).stem.removeprefix("resonance-")], _open(p), rel(f))
+             for p, f in zip(sm.input.resonance, sm.input.resonance_figures)],
+            *([_open(sm.input.resonance_check[0]), _open(sm.input.resonance_check[1]),
+               rel(sm.input.resonance_check[2])] if sm.input.resonance_check else [])),
         "continuum": continuum_context(
             [(s, cfg["studies"][s]["title"] or s, cfg["studies"][s]["vary"], _open(p))
              for p in sm.input.continuum for s in [Path(p).stem.removeprefix("continuum-")]],

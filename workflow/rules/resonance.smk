@@ -1,0 +1,112 @@
+# The 3:1 internal resonance: a dataset per frequency-response figure (Figs. 8-15), and the
+# direct-integration check swept up and down in chunks (each chunk a job that continues
+# from the previous chunk's final state).
+
+RES = CFG["resonance"]
+RES_FIGURES = list(RES["figures"])
+CHECK = RES["check"]
+
+
+def _sweep_chunks():
+    s = CHECK["sigma"]
+    sig = [float(x) for x in np.round(np.linspace(s["start"], s["stop"], s["num"]), 12)]
+    n = CHECK["sigmas_per_job"]
+    return {"up": [sig[i : i + n] for i in range(0, len(sig), n)],
+            "down": [sig[::-1][i : i + n] for i in range(0, len(sig), n)]}
+
+
+SWEEP = _sweep_chunks() if CHECK["enabled"] else {"up": [], "down": []}
+
+
+def sweep_files(direction, ext="nc"):
+    return [f"results/resonance/sweep-{direction}/{i:04d}.{ext}"
+            for i in range(len(SWEEP[direction]))]
+
+
+def previous_state(wildcards):
+    i = int(wildcards.chunk)
+    return [] if i == 0 else f"results/resonance/sweep-{wildcards.direction}/{i - 1:04d}.json"
+
+
+localrules:
+    plot_resonance,
+    plot_resonance_check,
+
+
+rule resonance_figure:
+    output:
+        "results/figures/resonance-{fig}.nc",
+    params:
+        code=CODE_HASH,
+        res={k: v for k, v in RES.items() if k not in ("figures", "check")},
+        fig=lambda w: RES["figures"][w.fig],
+    log:
+        "logs/resonance_figure/{fig}.log",
+    script:
+        "../scripts/resonance_figure.py"
+
+
+rule resonance_sweep:
+    input:
+        state=previous_state,
+    output:
+        nc="results/resonance/sweep-{direction}/{chunk}.nc",
+        state="results/resonance/sweep-{direction}/{chunk}.json",
+    params:
+        code=CODE_HASH,
+        res={k: v for k, v in RES.items() if k not in ("figures", "check")},
+        sigmas=lambda w: SWEEP[w.direction][int(w.chunk)],
+    wildcard_constraints:
+        direction="up|down",
+        chunk=r"\d{4}",
+    log:
+        "logs/resonance_sweep/{direction}/{chunk}.log",
+    benchmark:
+        "results/benchmarks/resonance_sweep/{direction}/{chunk}.tsv"
+    script:
+        "../scripts/resonance_sweep.py"
+
+
+rule resonance_check:
+    input:
+        up=sweep_files("up"),
+        down=sweep_files("down"),
+    output:
+        check="results/figures/resonance-check.nc",
+        curve="results/figures/resonance-check-curve.nc",
+    params:
+        code=CODE_HASH,
+        res={k: v for k, v in RES.items() if k not in ("figures", "check")},
+    log:
+        "logs/resonance_check.log",
+    script:
+        "../scripts/resonance_check.py"
+
+
+rule plot_resonance:
+    input:
+        "results/figures/resonance-{fig}.nc",
+    output:
+        "results/report/figures/resonance-{fig}.svg",
+    params:
+        code=CODE_HASH,
+        fig=lambda w: RES["figures"][w.fig],
+    log:
+        "logs/plot_resonance/{fig}.log",
+    script:
+        "../scripts/plot_resonance.py"
+
+
+rule plot_resonance_check:
+    input:
+        check="results/figures/resonance-check.nc",
+        curve="results/figures/resonance-check-curve.nc",
+    output:
+        "results/report/figures/resonance-check.svg",
+    params:
+        code=CODE_HASH,
+        title=CHECK["title"],
+    log:
+        "logs/plot_resonance_check.log",
+    script:
+        "../scripts/plot_resonance_check.py"

@@ -1,0 +1,17 @@
+"""Plot one frequency-response figure from its NetCDF dataset (Snakemake script)."""
+
+import xarray as xr
+
+from flexarm.resonance_plots import plot_family, plot_fig8
+from flexarm.workflow import logged
+
+with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
+    sm = snakemake  # noqa: F821
+    fig = sm.params.fig
+    with xr.open_dataset(sm.input[0]) as ds:
+        ds.load()
+    if fig["vary"]:
+        plot_family(ds, sm.output[0], vary=fig["vary"], title=fig["title"])
+    else:
+        plot_fig8(ds, sm.output[0], title=fig["title"])
+    log(f"wrote {sm.output[0]}")

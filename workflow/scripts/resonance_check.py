@@ -1,0 +1,24 @@
+"""Merge the sweep chunks and compare with the perturbation curve (Snakemake script)."""
+
+import xarray as xr
+
+from flexarm.figures import resonance_check_dataset
+from flexarm.io import write_netcdf
+from flexarm.workflow import logged
+
+
+def _open(paths):
+    out = []
+    for p in paths:
+        with xr.open_dataset(p) as ds:
+            out.append(ds.load())
+    return out
+
+
+with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
+    sm = snakemake  # noqa: F821
+    check, curve = resonance_check_dataset(sm.params.res, _open(sm.input.up),
+                                           _open(sm.input.down))
+    write_netcdf(check, sm.output.check)
+    write_netcdf(curve, sm.output.curve)
+    log(f"max |relative error| {float(abs(check.relative_error).max()):.3f}")
