@@ -58,8 +58,68 @@ def _code_hash():
 
     h = hashlib.sha256()
     for path in sorted(Path(workflow.basedir, "flexarm").glob("*.py")):
-        h.update(path.name.encode() + b"\0" + path.read_bytes())
+        h.update(f"{path.name}\n".encode())
+        h.update(path.read_bytes())
     return h.hexdigest()[:16]
 
 
 CODE_HASH = _code_hash()
+
+
+# --- figures -----------------------------------------------------------------------------
+SHAPE_FIGURES = list(CFG["mode_shapes"])
+CONTINUUM_STUDIES = [
+    s for s in STUDIES if {"published", "continuum"} <= set(CFG["studies"][s]["models"])
+]
+
+
+# --- resonance ---------------------------------------------------------------------------
+RES = CFG["resonance"]
+RES_FIGURES = list(RES["figures"])
+CHECK = RES["check"]
+
+
+def _sweep_chunks():
+    s = CHECK["sigma"]
+    sig = [float(x) for x in np.round(np.linspace(s["start"], s["stop"], s["num"]), 12)]
+    n = CHECK["sigmas_per_job"]
+    return {"up": [sig[i : i + n] for i in range(0, len(sig), n)],
+            "down": [sig[::-1][i : i + n] for i in range(0, len(sig), n)]}
+
+
+SWEEP = _sweep_chunks() if CHECK["enabled"] else {"up": [], "down": []}
+
+
+def sweep_files(direction, ext="nc"):
+    return [f"results/resonance/sweep-{direction}/{i:04d}.{ext}"
+            for i in range(len(SWEEP[direction]))]
+
+
+def previous_state(wildcards):
+    i = int(wildcards.chunk)
+    return [] if i == 0 else f"results/resonance/sweep-{wildcards.direction}/{i - 1:04d}.json"
+
+
+# --- report and snapshot -----------------------------------------------------------------
+def study_table(wildcards):
+    """The comparison dataset of a study, when it has a printed table."""
+    if CFG["studies"][wildcards.study]["published"]:
+        return f"results/tables/{wildcards.study}.nc"
+    return []
+
+
+def snapshot_inputs():
+    """Every dataset behind a table or figure of the report, by snapshot name."""
+    out = {f"study.{s}": f"results/studies/{s}.nc" for s in STUDIES}
+    out.update(
+        {f"table.{s}": f"results/tables/{s}.nc" for s in STUDIES if CFG["studies"][s]["published"]}
+    )
+    out.update({f"figure.shapes-{f}": f"results/figures/shapes-{f}.nc" for f in SHAPE_FIGURES})
+    out["figure.static_deflection"] = "results/figures/static_deflection.nc"
+    out.update({f"figure.continuum-{s}": f"results/figures/continuum-{s}.nc"
+                for s in CONTINUUM_STUDIES})
+    out.update({f"figure.resonance-{f}": f"results/figures/resonance-{f}.nc" for f in RES_FIGURES})
+    if CHECK["enabled"]:
+        out["figure.resonance-check"] = "results/figures/resonance-check.nc"
+        out["figure.resonance-check-curve"] = "results/figures/resonance-check-curve.nc"
+    return out

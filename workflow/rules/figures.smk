@@ -1,12 +1,6 @@
 # Figures 3-7 and the comparison with the continuum arm: a dataset per figure (NetCDF,
 # under results/figures/), then a plot of it (local rules).
 
-SHAPE_FIGURES = list(CFG["mode_shapes"])
-CONTINUUM_STUDIES = [
-    s for s in STUDIES if {"published", "continuum"} <= set(CFG["studies"][s]["models"])
-]
-
-
 localrules:
     plot_mode_shapes,
     plot_static,

@@ -6,13 +6,6 @@ localrules:
     report,
 
 
-def study_table(wildcards):
-    """The comparison dataset of a study, when it has a printed table."""
-    if CFG["studies"][wildcards.study]["published"]:
-        return f"results/tables/{wildcards.study}.nc"
-    return []
-
-
 rule plot_study:
     input:
         study="results/studies/{study}.nc",
@@ -55,7 +48,7 @@ rule report:
         code=CODE_HASH,
         cfg=CFG,
         config_hash=CONFIG_HASH,
-        template_dir=str(Path(workflow.basedir, "report", "templates")),
+        template_dir=lambda w, input: str(Path(input.templates[0]).parent),
     log:
         "logs/report.log",
     script:

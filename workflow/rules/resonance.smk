@@ -2,32 +2,6 @@
 # direct-integration check swept up and down in chunks (each chunk a job that continues
 # from the previous chunk's final state).
 
-RES = CFG["resonance"]
-RES_FIGURES = list(RES["figures"])
-CHECK = RES["check"]
-
-
-def _sweep_chunks():
-    s = CHECK["sigma"]
-    sig = [float(x) for x in np.round(np.linspace(s["start"], s["stop"], s["num"]), 12)]
-    n = CHECK["sigmas_per_job"]
-    return {"up": [sig[i : i + n] for i in range(0, len(sig), n)],
-            "down": [sig[::-1][i : i + n] for i in range(0, len(sig), n)]}
-
-
-SWEEP = _sweep_chunks() if CHECK["enabled"] else {"up": [], "down": []}
-
-
-def sweep_files(direction, ext="nc"):
-    return [f"results/resonance/sweep-{direction}/{i:04d}.{ext}"
-            for i in range(len(SWEEP[direction]))]
-
-
-def previous_state(wildcards):
-    i = int(wildcards.chunk)
-    return [] if i == 0 else f"results/resonance/sweep-{wildcards.direction}/{i - 1:04d}.json"
-
-
 localrules:
     plot_resonance,
     plot_resonance_check,

@@ -7,23 +7,6 @@ localrules:
     diff,
 
 
-def snapshot_inputs():
-    """Every dataset behind a table or figure of the report, by snapshot name."""
-    out = {f"study.{s}": f"results/studies/{s}.nc" for s in STUDIES}
-    out.update(
-        {f"table.{s}": f"results/tables/{s}.nc" for s in STUDIES if CFG["studies"][s]["published"]}
-    )
-    out.update({f"figure.shapes-{f}": f"results/figures/shapes-{f}.nc" for f in SHAPE_FIGURES})
-    out["figure.static_deflection"] = "results/figures/static_deflection.nc"
-    out.update({f"figure.continuum-{s}": f"results/figures/continuum-{s}.nc"
-                for s in CONTINUUM_STUDIES})
-    out.update({f"figure.resonance-{f}": f"results/figures/resonance-{f}.nc" for f in RES_FIGURES})
-    if CHECK["enabled"]:
-        out["figure.resonance-check"] = "results/figures/resonance-check.nc"
-        out["figure.resonance-check-curve"] = "results/figures/resonance-check-curve.nc"
-    return out
-
-
 rule snapshot:
     input:
         **snapshot_inputs(),
