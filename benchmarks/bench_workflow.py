@@ -40,7 +40,7 @@ def planned(wd):
     for line in out.splitlines():
         if line.startswith(("rule ", "localrule ")):
             rule = line.split()[1].rstrip(":")
-            if rule in ("report", "all", "snapshot", "diff"):
+            if rule in ("report", "all", "snapshot", "diff_reference"):
                 jobs.append((rule, ""))
         elif line.strip().startswith("wildcards:") and rule:
             jobs.append((rule, line.split(":", 1)[1].strip()))

@@ -36,7 +36,6 @@ on all brackets of all points at once.
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import elementwise
 
 __all__ = [
     "MODELS",
@@ -317,6 +316,8 @@ def _solve_flat(p, model, n_modes, roots):
     keep = rank < n_modes
     owner, lo_b, hi_b, rank = owner[keep], lo_b[keep], hi_b[keep], rank[keep]
     fargs = tuple(arg[owner] for arg in args)
+    from scipy.optimize import elementwise  # noqa: PLC0415 - keeps `import flexarm` light
+
     res = elementwise.find_root(
         lambda x, *a: frequency_function(x, *a, model=model),
         (lo_b, hi_b), args=fargs,

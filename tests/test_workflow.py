@@ -108,7 +108,7 @@ def test_merged_study_and_report(built):
         assert dict(ds.sizes) == {"curve": 2, "mode": 2, "position": 202}
         assert list(ds.parameter_value.values) == [0.5, 2.0]
     manifest = (built / "results" / "snapshot" / "manifest.json").read_text()
-    for name in ("figure.shapes-figA", "figure.static_deflection", "figure.continuum-table3",
+    for name in ("figure.shapes-figA", "figure.static_deflection",
                  "figure.resonance-f8", "figure.resonance-f9", "figure.resonance-check",
                  "study.sweep", "table.table3"):
         assert f'"{name}"' in manifest

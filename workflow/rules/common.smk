@@ -116,8 +116,6 @@ def snapshot_inputs():
     )
     out.update({f"figure.shapes-{f}": f"results/figures/shapes-{f}.nc" for f in SHAPE_FIGURES})
     out["figure.static_deflection"] = "results/figures/static_deflection.nc"
-    out.update({f"figure.continuum-{s}": f"results/figures/continuum-{s}.nc"
-                for s in CONTINUUM_STUDIES})
     out.update({f"figure.resonance-{f}": f"results/figures/resonance-{f}.nc" for f in RES_FIGURES})
     if CHECK["enabled"]:
         out["figure.resonance-check"] = "results/figures/resonance-check.nc"

@@ -1,5 +1,6 @@
 # Figures 3-7 and the comparison with the continuum arm: a dataset per figure (NetCDF,
-# under results/figures/), then a plot of it (local rules).
+# under results/figures/; the continuum comparison reads the studies, which hold both
+# models), then a plot of it (local rules).
 
 localrules:
     plot_mode_shapes,
@@ -35,19 +36,6 @@ rule static_deflection:
         "../scripts/static_deflection.py"
 
 
-rule continuum_difference:
-    input:
-        "results/studies/{study}.nc",
-    output:
-        "results/figures/continuum-{study}.nc",
-    params:
-        code=CODE_HASH,
-    log:
-        "logs/continuum_difference/{study}.log",
-    script:
-        "../scripts/continuum_difference.py"
-
-
 rule plot_mode_shapes:
     input:
         "results/figures/shapes-{fig}.nc",
@@ -78,7 +66,7 @@ rule plot_static:
 
 rule plot_continuum:
     input:
-        expand("results/figures/continuum-{study}.nc", study=CONTINUUM_STUDIES),
+        expand("results/studies/{study}.nc", study=CONTINUUM_STUDIES),
     output:
         "results/report/figures/continuum.svg",
     params:

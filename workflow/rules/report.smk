@@ -30,7 +30,6 @@ rule report:
         shape_figures=expand("results/report/figures/shapes-{fig}.svg", fig=SHAPE_FIGURES),
         static="results/figures/static_deflection.nc",
         static_figure="results/report/figures/static_deflection.svg",
-        continuum=expand("results/figures/continuum-{study}.nc", study=CONTINUUM_STUDIES),
         continuum_figure=["results/report/figures/continuum.svg"] if CONTINUUM_STUDIES else [],
         resonance=expand("results/figures/resonance-{fig}.nc", fig=RES_FIGURES),
         resonance_figures=expand("results/report/figures/resonance-{fig}.svg", fig=RES_FIGURES),

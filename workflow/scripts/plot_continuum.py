@@ -2,6 +2,7 @@
 
 import xarray as xr
 
+from flexarm.figures import continuum_difference
 from flexarm.plots import plot_continuum
 from flexarm.workflow import logged
 
@@ -10,6 +11,6 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
     data = []
     for path, title, varies in zip(sm.input, sm.params.titles, sm.params.varies):
         with xr.open_dataset(path) as ds:
-            data.append((title, varies, ds.load()))
+            data.append((title, varies, continuum_difference(ds.load())))
     plot_continuum(data, sm.output[0])
     log(f"wrote {sm.output[0]}")

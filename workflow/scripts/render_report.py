@@ -5,6 +5,7 @@ from pathlib import Path
 import xarray as xr
 
 from flexarm.compare import load_errata, summary_counts
+from flexarm.figures import continuum_difference
 from flexarm.report import (changes_context, continuum_context, errata_context, provenance, render,
                             resonance_context, shapes_context, static_context, study_context)
 from flexarm.workflow import logged
@@ -56,8 +57,9 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
             *([_open(sm.input.resonance_check[0]), _open(sm.input.resonance_check[1]),
                rel(sm.input.resonance_check[2])] if sm.input.resonance_check else [])),
         "continuum": continuum_context(
-            [(s, cfg["studies"][s]["title"] or s, cfg["studies"][s]["vary"], _open(p))
-             for p in sm.input.continuum for s in [Path(p).stem.removeprefix("continuum-")]],
+            [(s, cfg["studies"][s]["title"] or s, cfg["studies"][s]["vary"],
+              continuum_difference(studies[s]["ds"]))
+             for s in names if {"published", "continuum"} <= set(cfg["studies"][s]["models"])],
             rel(sm.input.continuum_figure[0]) if sm.input.continuum_figure else None),
     }
     render(context, sm.params.template_dir, out)
