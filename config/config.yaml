@@ -5,6 +5,17 @@ tolerance: 1.0e-4
 published_tables: data/published_tables.yaml
 errata: data/errata.yaml
 
+# Tolerances of `flexarm diff` against report/reference (|new - old| <= atol + rtol |old|).
+# The integration's step count and run length are diagnostics, not results: they may move
+# with rounding-level changes of the coefficients.
+tolerances:
+  default: {atol: 1.0e-9, rtol: 1.0e-9}
+  datasets:
+    figure.resonance-check:
+      variables:
+        nfev: {atol: 0, rtol: 0.05}
+        tau_run: {atol: 0, rtol: 0.05}
+
 studies:
   table1:
     title: Table 1

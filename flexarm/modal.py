@@ -232,7 +232,7 @@ def frequency_function(beta_bar, alpha_m1=1.0, alpha_m2=1.0, alpha_M=1.0, alpha_
 
 def _scan_step(delta):
     """Scan step in beta_bar: a fixed fraction of the shorter half-wavelength of the links."""
-    return 0.1 / np.maximum(1.0, delta)
+    return 0.2 / np.maximum(1.0, delta)
 
 
 def eigenvalues(alpha_m1=1.0, alpha_m2=1.0, alpha_M=1.0, alpha_L=1.0, chi=1.0, *,
@@ -259,7 +259,7 @@ def eigenvalues(alpha_m1=1.0, alpha_m2=1.0, alpha_M=1.0, alpha_L=1.0, chi=1.0, *
     Notes
     -----
     Paper eq. (14), det K(beta_bar) = 0, solved for all points together: a sign scan of
-    :func:`frequency_function` (step 0.1 / max(1, delta)), with local minima of |f|
+    :func:`frequency_function` (step 0.2 / max(1, delta)), with local minima of |f|
     between sign changes re-scanned 64 times finer so that close pairs are not lost,
     then Chandrupatla's bracketing iteration to |bracket| < 1e-13.
     """
