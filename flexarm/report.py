@@ -20,8 +20,8 @@ import flexarm
 __all__ = ["provenance", "study_context", "errata_context", "render",
            "SCIENTIFIC_PACKAGES", "changes_context"]
 
-SCIENTIFIC_PACKAGES = ("numpy", "scipy", "xarray", "netCDF4", "matplotlib", "jinja2", "PyYAML",
-                       "snakemake")
+SCIENTIFIC_PACKAGES = ("numpy", "scipy", "xarray", "pandas", "netCDF4", "cftime", "matplotlib",
+                       "jinja2", "PyYAML", "snakemake")
 
 _SYMBOL = {"alpha_m1": "α<sub>m1</sub>", "alpha_m2": "α<sub>m2</sub>", "alpha_M": "α<sub>M</sub>",
            "alpha_L": "α<sub>L</sub>", "chi": "χ"}

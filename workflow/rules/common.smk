@@ -51,19 +51,28 @@ def study_chunks(wildcards):
     ]
 
 
-def _code_hash():
-    """Hash of the flexarm package's sources: a rule with ``params: code=CODE_HASH``
-    reruns when the package changes (Snakemake tracks only the scripts' own code)."""
+#: Modules that only present results (figures, pages, snapshots, the command line).
+PRESENTATION = {"report.py", "plots.py", "resonance_plots.py", "browser_check.py", "diff.py",
+                "snapshot.py", "cli.py", "__main__.py"}
+
+
+def _code_hash(exclude=()):
+    """Hash of the flexarm package's sources. A rule with ``params: code=CODE_HASH`` reruns
+    when the science modules change, one with ``code=VIEW_HASH`` when any module changes
+    (Snakemake tracks only the scripts' own code)."""
     import hashlib
 
     h = hashlib.sha256()
     for path in sorted(Path(workflow.basedir, "flexarm").glob("*.py")):
+        if path.name in exclude:
+            continue
         h.update(f"{path.name}\n".encode())
         h.update(path.read_bytes())
     return h.hexdigest()[:16]
 
 
-CODE_HASH = _code_hash()
+CODE_HASH = _code_hash(exclude=PRESENTATION)
+VIEW_HASH = _code_hash()
 
 
 # --- figures -----------------------------------------------------------------------------

@@ -42,7 +42,7 @@ rule plot_mode_shapes:
     output:
         "results/report/figures/shapes-{fig}.svg",
     params:
-        code=CODE_HASH,
+        code=VIEW_HASH,
         fig=lambda w: CFG["mode_shapes"][w.fig],
     log:
         "logs/plot_mode_shapes/{fig}.log",
@@ -56,7 +56,7 @@ rule plot_static:
     output:
         "results/report/figures/static_deflection.svg",
     params:
-        code=CODE_HASH,
+        code=VIEW_HASH,
         cfg=CFG["static_deflection"],
     log:
         "logs/plot_static.log",
@@ -70,7 +70,7 @@ rule plot_continuum:
     output:
         "results/report/figures/continuum.svg",
     params:
-        code=CODE_HASH,
+        code=VIEW_HASH,
         titles=[CFG["studies"][s]["title"] or s for s in CONTINUUM_STUDIES],
         varies=[CFG["studies"][s]["vary"] for s in CONTINUUM_STUDIES],
     log:

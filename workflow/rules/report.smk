@@ -13,7 +13,7 @@ rule plot_study:
     output:
         "results/report/figures/study-{study}.svg",
     params:
-        code=CODE_HASH,
+        code=VIEW_HASH,
         study=lambda w: CFG["studies"][w.study],
     log:
         "logs/plot_study/{study}.log",
@@ -44,7 +44,7 @@ rule report:
         index="results/report/index.html",
         changes="results/report/changes.html",
     params:
-        code=CODE_HASH,
+        code=VIEW_HASH,
         cfg=CFG,
         config_hash=CONFIG_HASH,
         template_dir=lambda w, input: str(Path(input.templates[0]).parent),

@@ -63,7 +63,7 @@ rule plot_resonance:
     output:
         "results/report/figures/resonance-{fig}.svg",
     params:
-        code=CODE_HASH,
+        code=VIEW_HASH,
         fig=lambda w: RES["figures"][w.fig],
     log:
         "logs/plot_resonance/{fig}.log",
@@ -78,7 +78,7 @@ rule plot_resonance_check:
     output:
         "results/report/figures/resonance-check.svg",
     params:
-        code=CODE_HASH,
+        code=VIEW_HASH,
         title=CHECK["title"],
     log:
         "logs/plot_resonance_check.log",

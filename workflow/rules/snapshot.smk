@@ -13,7 +13,7 @@ rule snapshot:
     output:
         directory("results/snapshot"),
     params:
-        code=CODE_HASH,
+        code=VIEW_HASH,
         config_hash=CONFIG_HASH,
         tolerances=CFG["tolerances"],
     log:
@@ -30,7 +30,7 @@ rule diff_reference:
         json="results/report/changes.json",
         fragment="results/report/changes_fragment.html",
     params:
-        code=CODE_HASH,
+        code=VIEW_HASH,
     log:
         "logs/diff_reference.log",
     script:
