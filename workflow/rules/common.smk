@@ -9,6 +9,7 @@ from snakemake.utils import validate
 
 from flexarm import config as fxconfig
 from flexarm.compare import load_published
+from flexarm.report import git_commit
 
 try:
     CFG = fxconfig.check(
@@ -72,6 +73,7 @@ def _code_hash(exclude=()):
 
 
 CODE_HASH = _code_hash(exclude=PRESENTATION)
+GIT_COMMIT = git_commit(workflow.basedir)  # the report reruns when it changes (provenance)
 VIEW_HASH = _code_hash()
 
 

@@ -47,6 +47,7 @@ rule report:
         code=VIEW_HASH,
         cfg=CFG,
         config_hash=CONFIG_HASH,
+        commit=GIT_COMMIT,
         template_dir=lambda w, input: str(Path(input.templates[0]).parent),
     log:
         "logs/report.log",

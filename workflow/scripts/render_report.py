@@ -41,7 +41,7 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
         "studies": sections,
         "errata": errata_context(load_errata(sm.input.errata), studies, comparisons,
                                  cfg["tolerance"]),
-        "provenance": provenance(sm.params.config_hash),
+        "provenance": provenance(sm.params.config_hash, commit=sm.params.commit),
         "changes": changes_context(sm.input.changes, sm.input.changes_fragment),
         "static": static_context(_open(sm.input.static), cfg["static_deflection"],
                                  rel(sm.input.static_figure)),
