@@ -348,17 +348,19 @@ def resonance_context(rcfg, figures, check=None, curve=None, check_figure=None):
     if check is not None:
         a = check.attrs
         rows = []
+        def cell(direction, var, j, fmt="{:.4f}"):
+            v = float(check[var].sel(direction=direction).values[j])
+            return "—" if not np.isfinite(v) else fmt.format(v)
+
         for j, s in enumerate(check.sigma.values):
-            def cell(direction, var, fmt="{:.4f}"):
-                v = float(check[var].sel(direction=direction).values[j])
-                return "—" if not np.isfinite(v) else fmt.format(v)
-            rows.append({"sigma": f"{s:.2f}", "up": cell("up", "b"), "down": cell("down", "b"),
-                         "pert_up": cell("up", "b_perturbation"),
-                         "pert_down": cell("down", "b_perturbation"),
-                         "err_up": cell("up", "relative_error", "{:+.1%}"),
-                         "err_down": cell("down", "relative_error", "{:+.1%}"),
-                         "errs_up": cell("up", "relative_error_shifted", "{:+.1%}"),
-                         "errs_down": cell("down", "relative_error_shifted", "{:+.1%}")})
+            rows.append({"sigma": f"{s:.2f}", "up": cell("up", "b", j),
+                         "down": cell("down", "b", j),
+                         "pert_up": cell("up", "b_perturbation", j),
+                         "pert_down": cell("down", "b_perturbation", j),
+                         "err_up": cell("up", "relative_error", j, "{:+.1%}"),
+                         "err_down": cell("down", "relative_error", j, "{:+.1%}"),
+                         "errs_up": cell("up", "relative_error_shifted", j, "{:+.1%}"),
+                         "errs_down": cell("down", "relative_error_shifted", j, "{:+.1%}")})
         err = np.abs(check.relative_error.values)
         errs = np.abs(check.relative_error_shifted.values)
         out["check"] = {
