@@ -70,7 +70,15 @@ def _fmt_diff(x):
     return "—" if not np.isfinite(x) else f"{x * 1e4:+.2f}"
 
 
-def study_context(name, study_cfg, ds, cmp=None, figure=None):
+def _shown_rows(n, keep, max_rows):
+    """Indices of the grid points shown: all if n <= max_rows, else evenly sampled + keep."""
+    if n <= max_rows:
+        return list(range(n))
+    sample = set(np.unique(np.round(np.linspace(0, n - 1, max_rows)).astype(int)).tolist())
+    return sorted(sample | set(keep))
+
+
+def study_context(name, study_cfg, ds, cmp=None, figure=None, max_rows=None):
     """Template context of one study: rows grouped per grid value.
 
     Each grid point gives a group of lines: the computed beta_bar of each model, and, where
@@ -85,8 +93,11 @@ def study_context(name, study_cfg, ds, cmp=None, figure=None):
     if cmp is not None:
         for i in range(cmp.sizes["row"]):
             printed_at.setdefault(float(cmp.compared_at[i]), []).append(i)
+    keep = [j for j, v in enumerate(values) if float(v) in printed_at]
+    shown = _shown_rows(len(values), keep, max_rows or len(values))
     groups = []
-    for j, v in enumerate(values):
+    for j in shown:
+        v = values[j]
         lines = []
         rows = printed_at.get(float(v), [])
         for i in rows:
@@ -124,6 +135,7 @@ def study_context(name, study_cfg, ds, cmp=None, figure=None):
         "counts": counts,
         "figure": figure,
         "npoints": len(values),
+        "nshown": len(shown),
         "published": study_cfg["published"],
     }
 

@@ -65,7 +65,7 @@ def set_in(cfg, path, value):
 
 
 @pytest.mark.parametrize("path, value, message", [
-    (["bogus"], 1, r"config\.bogus: unknown key 'bogus'; allowed here: errata, mode_shapes, points_per_job"),
+    (["bogus"], 1, r"config\.bogus: unknown key 'bogus'; allowed here: errata, max_table_rows, mode_shapes"),
     (["studies", "table1", "colour"], "red", r"config\.studies\.table1\.colour: unknown key"),
     (["studies", "table1", "fixed", "gamma"], 1, r"fixed\.gamma: unknown key 'gamma'; allowed here: "
                                                r"alpha_L, alpha_M, alpha_m1, alpha_m2, chi"),

@@ -19,6 +19,14 @@ properties:
     type: number
     exclusiveMinimum: 0
     default: 1.0e-4
+  max_table_rows:
+    description: >-
+      Grid points shown in a study's table in the report; longer grids are shown evenly
+      sampled (rows compared with the print always shown), the full data being in
+      results/studies/{study}.nc and the figure.
+    type: integer
+    minimum: 1
+    default: 60
   published_tables:
     description: Path (relative to the working directory) of the transcribed printed tables.
     type: string

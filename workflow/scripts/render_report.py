@@ -30,7 +30,7 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
     for n in names:
         fig = rel(sm.input.study_figures[names.index(n)])
         sections.append(study_context(n, cfg["studies"][n], studies[n]["ds"], comparisons.get(n),
-                                      figure=fig))
+                                      figure=fig, max_rows=cfg["max_table_rows"]))
     hit, total = summary_counts(comparisons.values(), "published")
     hit_c, total_c = summary_counts(comparisons.values(), "consistent")
     hit_k, total_k = summary_counts(comparisons.values(), "continuum")
