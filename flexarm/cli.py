@@ -13,8 +13,6 @@ from flexarm import modal
 
 __all__ = ["main"]
 
-_ALL_MODELS = modal.MODELS + ("continuum",)
-
 
 class _Parser(argparse.ArgumentParser):
     """argparse that exits with status 2 and a one-line message on any error."""
@@ -80,7 +78,7 @@ def _build_parser():
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     p = sub.add_parser("eigen", help="eigenvalues beta_bar of the frequency equation")
     _add_parameters(p)
-    p.add_argument("--model", choices=_ALL_MODELS, default="published",
+    p.add_argument("--model", choices=modal.ALL_MODELS, default="published",
                    help="model variant (default published)")
     p.add_argument("--modes", type=int, default=6, metavar="N", help="number of roots (default 6)")
     p.add_argument("--json", action="store_true", help="print one JSON object")

@@ -75,12 +75,12 @@ def mode_shape_dataset(grid, *, varies, n_modes=4, n_points=101, model="publishe
                                    source="flexarm.shapes.arm_shapes (SPEC section 4)"))
 
 
-def _fem_joint_tip(ld, L1, L2, n_elements):
+def _fem_joint_tip(ld, L1, L2, n_elements, gravity):
     """Joint and tip deflection [m] of the same problem by the Hermite beam FEM."""
     nodes, w, _ = fem.static_deflection(
         [ld["EI1"], ld["EI2"]], [L1, L2], [n_elements, n_elements],
         distributed_load=[-ld["q1"], -ld["q2"]],
-        end_forces=[-ld["m1"] * ld["g"], -ld["m2"] * ld["g"]])
+        end_forces=[-ld["m1"] * gravity, -ld["m2"] * gravity])
     joint = w[np.argmin(np.abs(nodes - L1))]
     return float(joint), float(w[-1])
 
@@ -123,9 +123,7 @@ def static_dataset(*, beam, cases, alpha_m1=1.0, alpha_m2=1.0, gravity=static.GR
         j, t = static.joint_and_tip(**kw)
         joint.append(float(j))
         tip.append(float(t))
-        ld = static.gravity_loads(**kw)
-        ld["g"] = gravity
-        a, b = _fem_joint_tip(ld, L1, L2, fem_elements)
+        a, b = _fem_joint_tip(static.gravity_loads(**kw), L1, L2, fem_elements, gravity)
         fj.append(a)
         ft.append(b)
     joint, tip, fj, ft = map(np.asarray, (joint, tip, fj, ft))

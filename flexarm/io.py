@@ -116,8 +116,7 @@ def merge_chunks(paths):
             ds.load()
         by_model.setdefault(ds.attrs["model"], []).append(ds)
     parts = []
-    order = modal.MODELS + ("continuum",)
-    for model in sorted(by_model, key=order.index):
+    for model in sorted(by_model, key=modal.ALL_MODELS.index):
         chunks = sorted(by_model[model], key=lambda d: int(d.point[0]))
         ds = xr.concat(chunks, dim="point", data_vars="all", coords="different",
                        compat="equals", join="outer", combine_attrs="drop_conflicts")

@@ -39,6 +39,7 @@ import numpy as np
 
 __all__ = [
     "MODELS",
+    "ALL_MODELS",
     "PARAMETERS",
     "validate_parameters",
     "frequency_matrix",
@@ -54,6 +55,9 @@ PARAMETERS = ("alpha_m1", "alpha_m2", "alpha_M", "alpha_L", "chi")
 #: Variants of the paper's determinant (SPEC section 3). ``continuum`` lives in
 #: :mod:`flexarm.continuum` when that module is present.
 MODELS = ("published", "consistent")
+
+#: Every model ``eigenvalues`` accepts, in report order.
+ALL_MODELS = MODELS + ("continuum",)
 
 #: Smallest beta_bar searched: beta_bar -> 0 is a singular point of K (1/beta_bar^2
 #: terms), not a root.
