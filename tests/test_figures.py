@@ -25,7 +25,13 @@ def test_mode_shapes_dataset_round_trips_and_is_normalised(tmp_path):
     assert dict(ds.sizes) == {"curve": 2, "mode": 3, "position": 102}
     peak = np.abs(ds.displacement).max("position").values   # normalised on a finer grid
     assert np.all(peak <= 1 + 1e-5) and np.all(peak > 0.98)
-    assert np.all(ds.displacement.isel(position=-1) > 0)                     # tip positive
+    # signs continuous across the family: the curve with the largest |tip| has its tip
+    # positive, its neighbour overlaps it positively (chi = 2, mode 2 has a near-node tip)
+    w = ds.displacement.values
+    tips = w[..., -1]
+    anchor = np.argmax(np.abs(tips), axis=0)
+    assert np.all(tips[anchor, np.arange(3)] > 0)
+    assert np.all(np.einsum("mp,mp->m", w[0], w[1]) > 0)
     assert ds.s.values[0, 0] == 0 and ds.s.values[0, -1] == pytest.approx(2.0)
     for v in ds.variables.values():
         assert "units" in v.attrs and "long_name" in v.attrs

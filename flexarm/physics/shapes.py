@@ -25,7 +25,10 @@ normal to the undeformed (straight) arm:
 (SPEC section 4).  Normalisation: each mode is divided by its largest ``|w|`` over the
 arm (taken on a uniform grid of :data:`NORMALISATION_POINTS` points per link, so the
 largest drawn value is 1 to within ~1e-5), with the sign chosen so that the tip
-displacement ``w(1 + alpha_L)`` is positive.
+displacement ``w(1 + alpha_L)`` is positive.  In a family of curves (one parameter
+varied) the tip rule can flip a curve whose tip is near a node against its neighbours:
+:func:`align_signs` chooses the signs so that each mode's curves are continuous in the
+varied parameter instead.
 
 Boundary and joint conditions
 -----------------------------
@@ -69,6 +72,7 @@ __all__ = [
     "NORMALISATION_POINTS",
     "ArmShapes",
     "arm_shapes",
+    "align_signs",
     "condition_residuals",
     "link1_shape",
     "link2_shape",
@@ -264,6 +268,52 @@ def arm_shapes(
     )
     link = np.repeat([1, 2], n_points)
     return ArmShapes(position, disp, link, bb, scale)
+
+
+def align_signs(displacement, order=None):
+    """Signs (+-1) that make the curves of one family continuous in the varied parameter.
+
+    Parameters
+    ----------
+    displacement : array_like
+        Shape ``(curve, mode, position)``: one curve per value of the varied parameter,
+        sampled at the same relative positions along the arm (e.g. :func:`arm_shapes`:
+        ``n_points`` evenly spaced points per link).
+    order : array_like of int, optional
+        The curves in increasing order of the varied parameter (default: as given).
+
+    Returns
+    -------
+    ndarray
+        Shape ``(curve, mode)``: multiply each curve by its sign.
+
+    Notes
+    -----
+    For each mode the anchor is the curve with the largest ``|w(tip)|`` (where the tip
+    rule is least ambiguous); it keeps its tip positive.  Walking away from the anchor in
+    parameter order, each curve takes the sign that makes its overlap with the curve
+    before it, ``sum_s w_i(s) w_j(s)`` over the samples, positive (the overlap of the
+    per-link evenly sampled curves, a discrete inner product along the arm).  A curve's
+    sign therefore never depends on how close its own tip is to a node.
+    """
+    w = np.asarray(displacement, dtype=float)
+    if w.ndim != 3:
+        raise ValueError(f"displacement must have shape (curve, mode, position), got {w.shape}")
+    n_curves, n_modes, _ = w.shape
+    order = np.arange(n_curves) if order is None else np.asarray(order, dtype=int)
+    if sorted(order.tolist()) != list(range(n_curves)):
+        raise ValueError(f"order must be a permutation of range({n_curves}), got {order!r}")
+    signs = np.ones((n_curves, n_modes))
+    for m in range(n_modes):
+        tips = w[order, m, -1]
+        a = int(np.argmax(np.abs(tips)))
+        signs[order[a], m] = 1.0 if tips[a] >= 0 else -1.0
+        for step in (+1, -1):
+            for r in range(a + step, n_curves if step > 0 else -1, step):
+                i, j = order[r], order[r - step]
+                overlap = float(np.dot(w[i, m], w[j, m] * signs[j, m]))
+                signs[i, m] = 1.0 if overlap >= 0 else -1.0
+    return signs
 
 
 def condition_residuals(

@@ -11,7 +11,7 @@ import numpy as np
 import xarray as xr
 
 import flexarm
-from flexarm.physics import fem, modal, shapes, static
+from flexarm.physics import fem, modal, orthogonality, shapes, static
 from flexarm.studies.io import PARAMETER_LONG_NAMES
 
 __all__ = ["continuum_difference", "mode_shape_dataset", "static_dataset"]
@@ -46,6 +46,12 @@ def mode_shape_dataset(grid, *, varies, n_modes=4, n_points=101, model="publishe
     p = {k: np.asarray(grid[k], dtype=float) for k in modal.PARAMETERS}
     sh = shapes.arm_shapes(**p, n_modes=n_modes, n_points=n_points, model=model)
     values = p[varies[0]]
+    signs = shapes.align_signs(sh.displacement, order=np.argsort(values, kind="stable"))
+    displacement = sh.displacement * signs[..., None]
+    mass = np.array([
+        np.diag(orthogonality.mass_matrix(model=model, n_modes=n_modes,
+                                          **{k: float(p[k][i]) for k in modal.PARAMETERS})[1])
+        for i in range(len(values))]) * sh.scale**2
     coords = {
         "curve": ("curve", np.arange(len(values)), {"long_name": "curve index", "units": "1"}),
         "parameter_value": ("curve", values, {"long_name": " = ".join(varies) + " (varied)",
@@ -57,9 +63,10 @@ def mode_shape_dataset(grid, *, varies, n_modes=4, n_points=101, model="publishe
     for k in modal.PARAMETERS:
         coords[k] = ("curve", p[k], {"long_name": PARAMETER_LONG_NAMES[k], "units": "1"})
     data = {
-        "displacement": (("curve", "mode", "position"), sh.displacement,
+        "displacement": (("curve", "mode", "position"), displacement,
                          {"long_name": "transverse displacement w: W1 on link 1, W1(L1) + W2c "
-                                       "on link 2, divided by max |w|, tip positive",
+                                       "on link 2, divided by max |w|, signs continuous "
+                                       "across the family (shapes.align_signs)",
                           "units": "1"}),
         "s": (("curve", "position"), sh.position,
               {"long_name": "position along the arm x / L1 (link 2 from 1 to 1 + alpha_L)",
@@ -70,6 +77,10 @@ def mode_shape_dataset(grid, *, varies, n_modes=4, n_points=101, model="publishe
                       "units": "1"}),
         "joint": ("curve", np.ones_like(values), {"long_name": "joint position x / L1",
                                                   "units": "1"}),
+        "modal_mass": (("curve", "mode"), mass,
+                       {"long_name": "modal mass of the drawn shape, int w^2 dm over the arm "
+                                     "/ (rho1 A1 L1) (orthogonality.mass_matrix, physical)",
+                        "units": "1"}),
     }
     return xr.Dataset(data, coords=coords,
                       attrs=_attrs(model=model, varies=" ".join(varies),
@@ -200,7 +211,9 @@ def resonance_options(rcfg):
     return {"model": rcfg["model"], "scaling": rcfg["scaling"],
             "area_over_inertia1": 12.0 / beam["h1"] ** 2,
             "area_over_inertia2": 12.0 / beam["h2"] ** 2,
-            "length1": beam["L1"], "length2": beam["L2"]}
+            "length1": beam["L1"], "length2": beam["L2"],
+            "normalisation": rcfg.get("normalisation", "paper"),
+            "eq33": rcfg.get("eq33", "printed")}
 
 
 def resonance_figure_dataset(rcfg, fig):
