@@ -61,6 +61,9 @@ GOOD_BODY = """
 <section class="study" id="table1"><h2>Table 1</h2>
   <table><tr><th>alpha_L</th><th>beta_1</th></tr><tr><td>0.5</td><td>1.875</td></tr></table>
   <p><a href="data/table1.csv">data</a> <a href="https://doi.org/10.1000/x">paper</a></p>
+  <p class="trace"><a class="trace-data" href="data/table1.csv">data</a></p>
+  <details id="t1-rows"><summary>Table 1, every row</summary>
+    <table><tr><td>1</td></tr></table></details>
 </section>
 <section class="study" id="fig2"><h2>Figure 2</h2>
   <figure><img src="figures/fig2.png" alt="mode shapes"><figcaption>PNG</figcaption></figure>
@@ -77,6 +80,9 @@ BROKEN_BODY = """
   <figure><figcaption>no image at all</figcaption></figure>
 </section>
 <p><a href="data/gone.csv">gone</a> <a href="#nowhere">dangling anchor</a></p>
+<details id="no-summary"><table><tr><td>1</td></tr></table></details>
+<details id="empty"><summary>nothing inside</summary></details>
+<link rel="stylesheet" href="https://cdn.example.invalid/style.css">
 <script>console.error("template variable undefined"); missingFunction();</script>
 """
 
@@ -104,9 +110,15 @@ def test_checker_passes_a_sound_report(tmp_path):
     assert findings["title"] == "Sound report"
     assert [img["ok"] for img in findings["images"]] == [True, True]
     assert findings["images"][0]["naturalWidth"] == 6
-    assert findings["links"] == {"local": 2, "anchor": 2, "external": 1, "other": 0}
+    assert findings["links"] == {"local": 3, "anchor": 2, "external": 1, "other": 0}
     assert [s["id"] for s in findings["sections"]] == ["table1", "fig2"]
-    assert findings["n_tables"] == 1 and findings["n_figures"] == 2
+    assert findings["n_tables"] == 2 and findings["n_figures"] == 2
+    (d,) = findings["details"]
+    assert (d["id"], d["open"], d["summary"], d["tables"]) == ("t1-rows", False,
+                                                              "Table 1, every row", 1)
+    assert d["closed_height"] == 0 < d["open_height"]
+    assert findings["trace"] == [{"section": "table1", "kinds": ["data"],
+                                  "hrefs": ["data/table1.csv"]}]
     assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     width, height = struct.unpack(">II", shot.read_bytes()[16:24])
     assert (width, height) == (1280, 900)
@@ -131,6 +143,9 @@ def test_checker_finds_every_kind_of_breakage(tmp_path):
     assert "section id='table1' has neither a table nor a figure" in problems
     assert "<figure> number 4 in id='fig2' has no image" in problems
     assert 'no <table> inside a <section class="study">' in problems
+    assert "<details> id='no-summary' has no <summary> to open it by" in problems
+    assert "<details> id='empty' shows nothing when opened" in problems
+    assert reasons["https://cdn.example.invalid/style.css"] == "loads a network resource"
 
 
 def test_checker_requires_an_existing_file(tmp_path):
@@ -149,6 +164,14 @@ def test_report_in_browser():
     findings = check_report(report, REPO / "results" / "report_screenshot.png")
     assert findings["problems"] == [], "\n".join(findings["problems"])
     assert findings["n_tables"] >= 1 and findings["n_figures"] >= 1
+    # long tables are folded: closed by default, a summary first, the table when opened
+    folded = [d for d in findings["details"] if d["tables"]]
+    assert len(folded) >= 5
+    for d in findings["details"]:
+        assert not d["open"] and d["summary"], d
+    studies = [s["id"] for s in findings["sections"] if "study" in s["classes"]]
+    assert all(f"{s}-table" in {d["id"] for d in folded} for s in studies)
+
 
 
 def test_no_browser_is_reported_clearly(monkeypatch, tmp_path):

@@ -3,7 +3,7 @@
 import numpy as np
 
 from flexarm.studies.io import eigen_dataset, merge_chunks, write_netcdf
-from flexarm.view.report import _shown_rows, latex_to_html, study_context
+from flexarm.view.report import _shown_rows, provenance, study_context, trace_links
 
 
 def test_shown_rows_keeps_compared_rows_and_ends():
@@ -26,7 +26,28 @@ def test_long_study_table_is_sampled(tmp_path):
     assert ctx["groups"][0]["value"] == "0" and ctx["groups"][-1]["value"] == "20"
 
 
-def test_latex_subset_to_html():
-    html = latex_to_html(r"w_1(x) = -\frac{\rho_1 A_1 g}{24 E_1 I_1} x^4 + \frac{L_2}{2}")
-    assert html == "w<sub>1</sub>(x) = -(ρ<sub>1</sub> A<sub>1</sub> g)/(24 E<sub>1</sub> " \
-                   "I<sub>1</sub>) x<sup>4</sup> + L<sub>2</sub>/2"
+def test_provenance_names_date_host_platform_python():
+    import datetime
+
+    now = datetime.datetime(2026, 1, 2, 3, 4, 5, tzinfo=datetime.UTC)
+    p = provenance("abc", commit="0123", now=now)
+    assert p["date"] == "2026-01-02 03:04:05 UTC"
+    assert p["host"] and p["platform"] and p["python"].split()[0].count(".") == 2
+    assert p["commit"] == "0123" and p["config_hash"] == "abc"
+
+
+def test_trace_links_local_and_at_a_commit():
+    items = [{"path": "results/figures/x.nc", "snapshot": "results/snapshot/figure.x.csv",
+              "rule": "make_x", "rule_file": "workflow/rules/figures.smk", "rule_line": 12,
+              "script": "workflow/scripts/make_x.py"}]
+    local = trace_links(items, report_dir="results/report", commit="abc")
+    assert [link["href"] for link in local] == ["../figures/x.nc", "../snapshot/figure.x.csv",
+                                                "../../workflow/rules/figures.smk",
+                                                "../../workflow/scripts/make_x.py"]
+    assert [link["kind"] for link in local] == ["data", "snapshot", "rule", "script"]
+    remote = trace_links(items, report_dir="results/report", commit="abc+dirty",
+                         repository_url="https://example.org/flexarm/")
+    assert remote[2]["href"] == "https://example.org/flexarm/blob/abc/workflow/rules/figures.smk#L12"
+    assert remote[0]["href"] == "../figures/x.nc"              # data stays local
+    # the same file twice is linked once
+    assert len(trace_links(items * 2, report_dir="results/report", commit="abc")) == 4

@@ -353,24 +353,47 @@ def trend_rows():
     return {r["figure"]: r for r in rows}
 
 
+def _verdicts(row):
+    return [c["verdict"] for c in row["claims"]]
+
+
 def test_trends_that_hold(trend_rows):
     for fig in ("Fig. 8", "Fig. 9", "Fig. 11", "Fig. 12", "Fig. 14", "Fig. 15"):
         assert trend_rows[fig]["holds"], fig
+        assert set(_verdicts(trend_rows[fig])) == {"yes"}, fig
     m = trend_rows["Fig. 8"]["measured"]
     assert m["sigma_peak"][0] < m["sigma_backbone"][0] - 0.5       # bends to lower sigma
     # the peak is |Gamma| a0^3 / (8 Omega2 mu2): exact elasticities
-    assert trend_rows["Fig. 14"]["elasticity"] == pytest.approx(-1.0, abs=1e-9)
-    assert trend_rows["Fig. 15"]["elasticity"] == pytest.approx(3.0, abs=1e-9)
+    assert trend_rows["Fig. 14"]["claims"][0]["elasticity"] == pytest.approx(-1.0, abs=1e-9)
+    assert trend_rows["Fig. 15"]["claims"][0]["elasticity"] == pytest.approx(3.0, abs=1e-9)
     b12 = trend_rows["Fig. 12"]["measured"]["b_peak"]
     assert b12[-1] / b12[0] == pytest.approx(4000 / 2500, rel=0.01)  # ~ proportional to alpha1
+    # the Conclusions' "jump at higher frequencies for larger alpha1" is a claim of its own
+    assert [c["source"] for c in trend_rows["Fig. 12"]["claims"]] == ["Sec. 4.3",
+                                                                      "Conclusions, item 3"]
+    for row in trend_rows.values():               # every measure has its own column
+        assert set(res.TREND_MEASURES) <= set(row["measured"])
 
 
 def test_trends_that_do_not_hold(trend_rows):
     # Measured, and contrary to the paper's text: stated in the report, asserted here.
     b10 = trend_rows["Fig. 10"]["measured"]["b_peak"]
-    assert not trend_rows["Fig. 10"]["holds"] and np.all(np.diff(b10) < 0)
-    j13 = trend_rows["Fig. 13"]["measured"]["jump_length"]
-    assert not trend_rows["Fig. 13"]["holds"] and np.all(np.diff(j13) > 0)
+    assert _verdicts(trend_rows["Fig. 10"]) == ["no"] and np.all(np.diff(b10) < 0)
+
+
+def test_fig13_jump_length_depends_on_its_reading(trend_rows):
+    row = trend_rows["Fig. 13"]
+    m = row["measured"]
+    # the hysteresis width grows (0.123 -> 1.071), the jump-up height falls (0.0677 -> 0.0530)
+    assert m["jump_length"][0] == pytest.approx(0.123, abs=2e-3)
+    assert m["jump_length"][-1] == pytest.approx(1.071, abs=2e-3)
+    assert m["jump_up_height"][0] == pytest.approx(0.0677, abs=5e-4)
+    assert m["jump_up_height"][-1] == pytest.approx(0.0530, abs=5e-4)
+    jump, peak = row["claims"]
+    assert [r["holds"] for r in jump["readings"]] == [False, True]
+    assert jump["verdict"] == "depends on the reading"
+    assert peak["verdict"] == "yes" and np.all(np.diff(m["b_peak"]) < 0)   # falls slightly
+    assert not row["holds"]
 
 
 # --- numerical check: escape and integration ------------------------------------------

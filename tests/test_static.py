@@ -141,7 +141,11 @@ def test_positions_outside_links():
 
 def test_eq24_statement_names_each_discrepancy():
     # The report quotes this text: it must name the typo and each wrong coefficient.
-    text = static.EQ24_DIFFERENCES
-    for phrase in ("E1 A1", "2 m2", "2 rho2 A2 L2", "rho1 A1 L1^2 / 2", "2 E2 I2", "2 E1 I1"):
+    text = " ".join(static.EQ24_DIFFERENCES)
+    for phrase in ("E_1 A_1", "2 m_2", r"2 \rho_2 A_2 L_2", r"\rho_1 A_1 L_1^2 / 2", "2 E_2 I_2",
+                   "2 E_1 I_1"):
         assert phrase in text
-    assert "E_1 A_1" in static.EQ24_PRINTED and "E_1 I_1" in static.EQ24_DERIVED
+    assert "E_1 A_1" in static.EQ24_PRINTED and "E_1 I_1" in static.EQ24_DERIVED[0]
+    # one formula per link, neither ending in a separator
+    assert [t.split("=")[0].strip() for t in static.EQ24_DERIVED] == ["w_1(x)", "w_2(x)"]
+    assert not any(t.rstrip().endswith((",", ";")) for t in static.EQ24_DERIVED)

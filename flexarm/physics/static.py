@@ -79,38 +79,40 @@ EQ24_PRINTED = (
     r" + \rho_2 A_2 (L_1 - L_2/2)\right)\left(g / 2 E_2 I_2\right) x^2 - \dots"
 )
 
-#: The closed form derived here (SPEC section 5), LaTeX; x measured from each link's root.
+#: The closed form derived here (SPEC section 5), LaTeX, one formula per link; x measured
+#: from each link's root.
 EQ24_DERIVED = (
     r"w_1(x) = -\frac{\rho_1 A_1 g}{24 E_1 I_1} x^4"
     r" + \left(m_1 + m_2 + \rho_1 A_1 L_1 + \rho_2 A_2 L_2\right)\frac{g}{6 E_1 I_1} x^3"
     r" - \left((m_1 + m_2) L_1 + m_2 L_2 + \frac{\rho_1 A_1 L_1^2}{2}"
-    r" + \rho_2 A_2 L_2 \left(L_1 + \frac{L_2}{2}\right)\right)\frac{g}{2 E_1 I_1} x^2,"
-    r"\quad w_2(x) = w_1(L_1) + w_1'(L_1)\, x - \frac{\rho_2 A_2 g}{24 E_2 I_2} x^4"
+    r" + \rho_2 A_2 L_2 \left(L_1 + \frac{L_2}{2}\right)\right)\frac{g}{2 E_1 I_1} x^2",
+    r"w_2(x) = w_1(L_1) + w_1'(L_1)\, x - \frac{\rho_2 A_2 g}{24 E_2 I_2} x^4"
     r" + \left(m_2 + \rho_2 A_2 L_2\right)\frac{g}{6 E_2 I_2} x^3"
-    r" - \left(m_2 L_2 + \frac{\rho_2 A_2 L_2^2}{2}\right)\frac{g}{2 E_2 I_2} x^2"
+    r" - \left(m_2 L_2 + \frac{\rho_2 A_2 L_2^2}{2}\right)\frac{g}{2 E_2 I_2} x^2",
 )
 
-#: Plain statement of where the printed eq. (24) differs from the derived form.
+#: Where the printed eq. (24) differs from the derived form (both positive upward), one
+#: item per term; mathematics in $...$ (TeX).
 EQ24_DIFFERENCES = (
-    "Printed eq. (24) against the derived closed form (both positive upward). "
-    "(1) x^4 term: the printed denominator 24 E1 A1 is a typo for 24 E1 I1 (E1 A1 makes "
-    "the term dimensionally wrong). "
-    "(2) x^3 term: the printed coefficient m1 + 2 m2 + rho1 A1 L1 + 2 rho2 A2 L2 counts "
-    "the payload m2 and the weight of link 2 twice; the shear at link 1's tip is "
-    "(m1 + m2 + rho2 A2 L2) g. The double count matches the printed joint condition "
-    "eq. (21), which adds link 2's root shear E2 I2 w2'''(0) (itself (m2 + rho2 A2 L2) g "
-    "by eqs. 22-23) to the lumped weights (m1 + m2) g and rho2 A2 g L2. "
-    "(3) x^2 term: the printed (m1 + 2 m2) L1 repeats the double count; rho1 A1 L1^2 "
-    "should be rho1 A1 L1^2 / 2; rho2 A2 (L1 - L2/2) is a mass, not a moment, where "
-    "the derived term is rho2 A2 L2 (L1 + L2/2); and the denominator 2 E2 I2 should be "
-    "2 E1 I1 (link 1's rigidity). "
-    "(4) After these three terms the print repeats fragments such as "
-    "((m2 + 2 m2) L1 + m2 L2 + ...)(g / 6 E2 I2) x^3 and (L2 g / 2 E2 I2) x^2 that "
-    "cannot be assembled into an expression for link 2; the derived link 2 is a "
-    "cantilever built in at link 1's tip (its deflection and slope) under rho2 A2 g "
-    "and m2 g. The printed equation is therefore not evaluated; the derived one is "
-    "checked against a cubic-Hermite finite-element model (agreement at the nodes to "
-    "rounding)."
+    r"$x^4$ term: the printed denominator $24 E_1 A_1$ is a typo for $24 E_1 I_1$ "
+    r"($E_1 A_1$ makes the term dimensionally wrong).",
+    r"$x^3$ term: the printed coefficient $m_1 + 2 m_2 + \rho_1 A_1 L_1 + 2 \rho_2 A_2 L_2$ "
+    r"counts the payload $m_2$ and the weight of link 2 twice; the shear at link 1's tip is "
+    r"$(m_1 + m_2 + \rho_2 A_2 L_2) g$. The double count matches the printed joint "
+    r"condition eq. (21), which adds link 2's root shear $E_2 I_2 w_2'''(0)$ (itself "
+    r"$(m_2 + \rho_2 A_2 L_2) g$ by eqs. 22-23) to the lumped weights $(m_1 + m_2) g$ and "
+    r"$\rho_2 A_2 g L_2$.",
+    r"$x^2$ term: the printed $(m_1 + 2 m_2) L_1$ repeats the double count; "
+    r"$\rho_1 A_1 L_1^2$ should be $\rho_1 A_1 L_1^2 / 2$; $\rho_2 A_2 (L_1 - L_2/2)$ is a "
+    r"mass, not a moment, where the derived term is $\rho_2 A_2 L_2 (L_1 + L_2/2)$; and the "
+    r"denominator $2 E_2 I_2$ should be $2 E_1 I_1$ (link 1's rigidity).",
+    r"After these three terms the print repeats fragments such as "
+    r"$((m_2 + 2 m_2) L_1 + m_2 L_2 + \dots)(g / 6 E_2 I_2) x^3$ and $(L_2 g / 2 E_2 I_2) x^2$ "
+    r"that cannot be assembled into an expression for link 2; the derived link 2 is a "
+    r"cantilever built in at link 1's tip (its deflection and slope) under $\rho_2 A_2 g$ "
+    r"and $m_2 g$. The printed equation is therefore not evaluated; the derived one is "
+    r"checked against a cubic-Hermite finite-element model (agreement at the nodes to "
+    r"rounding).",
 )
 
 

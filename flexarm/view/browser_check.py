@@ -2,8 +2,11 @@
 
 :func:`check_report` opens a report in a real browser and reports what a reader would
 see broken: images that do not decode, links and stylesheets to local files that do not
-exist, in-page anchors with no target, console errors and uncaught exceptions, report
-sections with no table or figure, and figures with no image.  It saves a screenshot of
+exist, resources loaded from the network, in-page anchors with no target, console errors
+and uncaught exceptions, report sections with no table or figure, figures with no image,
+and collapsible parts (``<details>``) with no summary, that show their content while
+closed or nothing when opened.  It also lists the traceability links beside each table
+and figure (``<p class="trace">``).  It saves a screenshot of
 the top of the page.
 
 The browser is driven over the Chrome DevTools Protocol on the pipe that Chromium opens
@@ -257,7 +260,32 @@ _INSPECT_JS = r"""
     id: el.id || (el.parentElement && el.parentElement.closest('[id]') || {}).id || null,
     images: el.querySelectorAll('img, object, svg').length,
     caption: (el.querySelector('figcaption') || {}).textContent || null}));
+  // collapsible parts: closed by default? a summary? content hidden when closed, shown when open?
+  const details = Array.from(document.querySelectorAll('details')).map((el, i) => {
+    const summary = el.querySelector(':scope > summary');
+    const body = Array.from(el.children).filter((c) => c.tagName !== 'SUMMARY');
+    // what a reader sees: the height of the content that is rendered (a closed
+    // <details> keeps its content out of the rendering, checkVisibility() says so)
+    const height = () => body.reduce((h, c) => h + (c.checkVisibility() ?
+        c.getBoundingClientRect().height : 0), 0);
+    const wasOpen = el.open;
+    el.open = false; const closed = height();
+    el.open = true; const opened = height();
+    el.open = wasOpen;
+    return {index: i + 1, id: el.id || null, open: wasOpen,
+            summary: summary ? summary.textContent.trim() : null,
+            tables: el.querySelectorAll('table').length,
+            closed_height: closed, open_height: opened,
+            section: (el.closest('section') || {}).id || null};
+  });
+  // traceability: the links beside each table and figure, by kind
+  const trace = Array.from(document.querySelectorAll('p.trace')).map((el) => ({
+    section: (el.closest('section, .figure-section') || {}).id || null,
+    kinds: Array.from(el.querySelectorAll('a')).map((a) =>
+        (Array.from(a.classList).find((c) => c.startsWith('trace-')) || '').slice(6)),
+    hrefs: Array.from(el.querySelectorAll('a')).map((a) => a.getAttribute('href'))}));
   return {title: document.title, href: location.href, refs: refs, images: images,
+          details: details, trace: trace,
           ids: ids.concat(names), sections: sections, figures: figures,
           tables_in_sections: document.querySelectorAll('section.study table').length,
           tables: document.querySelectorAll('table').length};
@@ -327,8 +355,11 @@ def check_report(
         ``url``, ``images`` (every ``<img>`` with ``src``, ``naturalWidth``,
         ``decoded``, ``ok``), ``broken_images``, ``links`` (counts by kind),
         ``broken_links``, ``console_errors``, ``sections``, ``figures``,
-        ``n_tables``, ``n_figures``, ``screenshot`` (path or ``None``) and
-        ``browser``.
+        ``n_tables``, ``n_figures``, ``details`` (every ``<details>``: ``id``, ``open``,
+        ``summary``, ``tables``, ``closed_height`` and ``open_height`` [px] of its
+        content, ``section``), ``trace`` (every ``<p class="trace">``: ``section``,
+        link ``kinds`` from the ``trace-*`` classes, ``hrefs``), ``screenshot`` (path or
+        ``None``) and ``browser``.
 
     Raises
     ------
@@ -424,6 +455,8 @@ def check_report(
                 broken_links.append({**ref, "reason": f"file not found: {path}"})
         elif parsed.scheme in ("http", "https"):
             links["external"] += 1  # not followed: the check runs offline
+            if ref["tag"] != "a":  # a link may point out; the page must not load from out
+                broken_links.append({**ref, "reason": "loads a network resource"})
         else:
             links["other"] += 1  # data:, mailto:, javascript:, ...
     for ref in broken_links:
@@ -440,6 +473,14 @@ def check_report(
             problems.append(f"{label} (figure-section) has no image")
         elif not (sec["tables"] or sec["figures"] or sec["images"]):
             problems.append(f"{label} has neither a table nor a figure")
+    for d in page["details"]:
+        label = f"<details> id={d['id']!r}" if d["id"] else f"<details> number {d['index']}"
+        if not d["summary"]:
+            problems.append(f"{label} has no <summary> to open it by")
+        if d["closed_height"] > 0:
+            problems.append(f"{label} shows its content while closed")
+        if d["open_height"] <= 0:
+            problems.append(f"{label} shows nothing when opened")
     for fig in page["figures"]:
         if not fig["images"]:
             where = f" in id={fig['id']!r}" if fig["id"] else ""
@@ -465,6 +506,8 @@ def check_report(
         "figures": page["figures"],
         "n_tables": page["tables"],
         "n_figures": len(page["figures"]),
+        "details": page["details"],
+        "trace": page["trace"],
         "screenshot": str(shot) if shot else None,
     }
 

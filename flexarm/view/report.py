@@ -6,9 +6,11 @@ from the comparison datasets (:mod:`flexarm.studies.compare`), never into the co
 
 from __future__ import annotations
 
+import datetime
 import importlib.metadata
 import os
 import platform
+import socket
 import subprocess
 from pathlib import Path
 
@@ -16,27 +18,29 @@ import jinja2
 import numpy as np
 
 import flexarm
+from flexarm.view.mathtext import math_html, symbol_html, text_html
 
 __all__ = [
     "SCIENTIFIC_PACKAGES",
     "changes_context",
+    "eq33_context",
     "errata_context",
+    "normalisation_context",
+    "orthogonality_context",
     "provenance",
     "render",
+    "shape_trends_context",
     "study_context",
+    "trace_links",
+    "trends_context",
 ]
 
 SCIENTIFIC_PACKAGES = ("numpy", "scipy", "xarray", "pandas", "netCDF4", "cftime", "matplotlib",
                        "jinja2", "PyYAML", "snakemake")
 
-_SYMBOL = {"alpha_m1": "α<sub>m1</sub>", "alpha_m2": "α<sub>m2</sub>", "alpha_M": "α<sub>M</sub>",
-           "alpha_L": "α<sub>L</sub>", "chi": "χ"}
-_PLAIN = {"alpha_m1": "α_m1", "alpha_m2": "α_m2", "alpha_M": "α_M", "alpha_L": "α_L", "chi": "χ"}
-
-
-def symbol(name, html=True):
-    """Display symbol of a parameter name."""
-    return (_SYMBOL if html else _PLAIN).get(name, name)
+def symbol(name):
+    """HTML of a parameter or coefficient name (:data:`flexarm.view.mathtext.TEX`)."""
+    return symbol_html(name)
 
 
 def git_commit(cwd="."):
@@ -51,8 +55,14 @@ def git_commit(cwd="."):
         return "unknown (not a git checkout)"
 
 
-def provenance(config_hash, commit=None):
-    """Versions and identity of the run (no time, no absolute path)."""
+def provenance(config_hash, commit=None, now=None):
+    """Versions and identity of the run.
+
+    Besides the versions: the date and time of rendering (UTC), the host name, the
+    platform and the Python implementation.  They belong to the page's provenance block,
+    the one part of the report that depends on when and where it was made (the
+    determinism check compares the page outside it).
+    """
     versions = {}
     for name in SCIENTIFIC_PACKAGES:
         try:
@@ -63,7 +73,11 @@ def provenance(config_hash, commit=None):
         "flexarm": flexarm.__version__,
         "commit": commit if commit is not None else git_commit(),
         "config_hash": config_hash,
-        "python": platform.python_version(),
+        "python": f"{platform.python_version()} ({platform.python_implementation()})",
+        "date": (now or datetime.datetime.now(datetime.UTC)).strftime(
+            "%Y-%m-%d %H:%M:%S UTC"),
+        "host": socket.gethostname() or "unknown",
+        "platform": platform.platform(),
         "packages": versions,
     }
 
@@ -134,7 +148,8 @@ def study_context(name, study_cfg, ds, cmp=None, figure=None, max_rows=None):
     return {
         "id": name,
         "title": study_cfg["title"] or name,
-        "caption": study_cfg["caption"],
+        "caption": text_html(study_cfg["caption"]),
+        "correction": text_html(study_cfg.get("correction")),
         "varies": " = ".join(symbol(p) for p in varies),
         "fixed": ", ".join(f"{symbol(p)} = {v:g}" for p, v in study_cfg["fixed"].items()),
         "n_modes": n_modes,
@@ -154,7 +169,7 @@ def errata_context(errata, studies, comparisons, tolerance):
     for e in errata:
         table = e["table"]
         name = next((n for n, s in studies.items() if s["cfg"]["published"] == table), None)
-        item = {"kind": e["kind"], "table": table, "note": e.get("note", "").strip(),
+        item = {"kind": e["kind"], "table": table, "note": text_html(e.get("note", "").strip()),
                 "study": name}
         if name is None:
             item["missing"] = f"no study in the config compares with {table}"
@@ -225,47 +240,30 @@ def _pct(x):
     return f"{100 * x:+.2f} %"
 
 
-def latex_to_html(tex):
-    """A small LaTeX subset (the static equations) as HTML with sub/superscripts."""
-    import html
-    import re
-
-    t = tex
-    for a, b in (("\\left", ""), ("\\right", ""), ("\\quad", " ;<br>"), ("\\dots", "…"),
-                 ("\\,", " "), ("\\rho", "ρ"), ("'", "′")):
-        t = t.replace(a, b)
-    frac = re.compile(r"\\frac\{([^{}]*)\}\{([^{}]*)\}")
-    while frac.search(t):
-        t = frac.sub(lambda m: "/".join(g if re.fullmatch(r"[\w^]+", g) else f"({g})"
-                                        for g in m.groups()), t)
-    t = html.escape(t, quote=False).replace("&lt;br&gt;", "<br>")
-    t = re.sub(r"_\{([^{}]*)\}", r"<sub>\1</sub>", t)
-    t = re.sub(r"_([A-Za-z0-9])", r"<sub>\1</sub>", t)
-    t = re.sub(r"\^\{([^{}]*)\}", r"<sup>\1</sup>", t)
-    t = re.sub(r"\^([A-Za-z0-9])", r"<sup>\1</sup>", t)
-    return t.replace("{", "").replace("}", "")
-
-
 def static_context(ds, cfg, figure):
     """Fig. 3: figure, joint and tip deflections [mm], the FEM check, eq. (24) as printed."""
     from flexarm.physics import static
 
     rows = []
+    cases = cfg.get("cases", [])
     for i, case in enumerate(ds.case.values):
-        rows.append({"case": str(case), "E1": f"{ds.E1.values[i] / 1e9:g}",
+        from_paper = cases[i].get("from_paper", True) if i < len(cases) else True
+        rows.append({"case": text_html(str(case)), "from_paper": from_paper,
+                     "E1": f"{ds.E1.values[i] / 1e9:g}",
                      "E2": f"{ds.E2.values[i] / 1e9:g}",
                      "joint": f"{1e3 * ds.joint.values[i]:.3f}",
                      "tip": f"{1e3 * ds.tip.values[i]:.3f}",
                      "joint_fem": f"{1e3 * ds.joint_fem.values[i]:.3f}",
                      "tip_fem": f"{1e3 * ds.tip_fem.values[i]:.3f}",
                      "rel": f"{ds.fem_rel_diff.values[i]:.1e}"})
-    return {"title": cfg["title"], "caption": cfg["caption"], "figure": figure, "rows": rows,
+    return {"title": cfg["title"], "caption": text_html(cfg["caption"]), "figure": figure,
+            "rows": rows, "n_ours": sum(not r["from_paper"] for r in rows),
             "beam": cfg["beam"], "alpha_m1": f"{cfg['alpha_m1']:g}",
             "alpha_m2": f"{cfg['alpha_m2']:g}", "fem_elements": cfg["fem_elements"],
             "max_rel": f"{float(ds.fem_rel_diff.max()):.1e}",
-            "eq24_printed": latex_to_html(static.EQ24_PRINTED),
-            "eq24_derived": latex_to_html(static.EQ24_DERIVED),
-            "eq24_differences": static.EQ24_DIFFERENCES}
+            "eq24_printed": math_html(static.EQ24_PRINTED),
+            "eq24_derived": [math_html(t) for t in static.EQ24_DERIVED],
+            "eq24_differences": [text_html(t) for t in static.EQ24_DIFFERENCES]}
 
 
 def shapes_context(name, cfg, ds, figure):
@@ -274,8 +272,9 @@ def shapes_context(name, cfg, ds, figure):
     for i in range(ds.sizes["curve"]):
         rows.append({"value": f"{float(ds.parameter_value[i]):g}",
                      "beta": [f"{x:.6f}" for x in ds.beta_bar.values[i]]})
-    return {"id": name, "title": cfg["title"] or name, "caption": cfg["caption"],
-            "note": cfg["note"], "figure": figure, "model": cfg["model"],
+    return {"id": name, "title": cfg["title"] or name, "caption": text_html(cfg["caption"]),
+            "correction": text_html(cfg.get("correction")),
+            "note": text_html(cfg["note"]), "figure": figure, "model": cfg["model"],
             "varies": " = ".join(symbol(p) for p in cfg["vary"]),
             "fixed": ", ".join(f"{symbol(p)} = {v:g}" for p, v in cfg["fixed"].items()),
             "rows": rows, "n_modes": ds.sizes["mode"], "single": ds.sizes["curve"] == 1}
@@ -313,12 +312,54 @@ def continuum_context(items, figure):
     return {"studies": studies, "figure": figure, "statement": statement}
 
 
-_RES_SYMBOL = {"alpha1": "α<sub>1</sub>", "alpha3": "α<sub>3</sub>", "mu2": "μ<sub>2</sub>",
-               "a0": "a<sub>0</sub>"}
-
-
 def _fmt_list(values, digits=4):
     return ", ".join(f"{v:.{digits}g}" for v in values)
+
+
+def _arrow(values, digits=4):
+    """``first → last`` of a list (all values when there are at most two)."""
+    v = list(values)
+    if not v:
+        return ""
+    if len(v) == 1:
+        return f"{v[0]:.{digits}g}"
+    return f"{v[0]:.{digits}g} → {v[-1]:.{digits}g}"
+
+
+_DIRECTION = {1: "rises", -1: "falls", 0: "moves", None: ""}
+
+
+def trends_context(rows):
+    """The trend table: one row per figure, one column per measure, claims with verdicts.
+
+    ``rows`` from :func:`flexarm.physics.resonance.trend_table`.  Each measure column
+    lists the value per curve (in the order of the varied values); the measures a claim
+    is about are marked.
+    """
+    from flexarm.physics import resonance
+
+    out = []
+    for row in rows:
+        about = {r["metric"] for c in row["claims"] for r in c["readings"]}
+        cells = []
+        for metric in resonance.TREND_MEASURES:
+            vals = row["measured"].get(metric, [])
+            cells.append({"metric": metric, "text": _fmt_list(vals, 4), "about": metric in about})
+        claims = []
+        for c in row["claims"]:
+            claims.append({"quote": c["quote"], "source": c["source"], "verdict": c["verdict"],
+                           "readings": [{"label": text_html(r["label"]), "holds": r["holds"]}
+                                        for r in c["readings"]],
+                           "elasticity": (f"{c['elasticity']:+.2f}" if c["elasticity"] is not None
+                                          else None)})
+        out.append({"figure": row["figure"],
+                    "vary": symbol(row["vary"]) if row["vary"] != "none" else "",
+                    "grid": _fmt_list(row["values"]) if row["values"] else "—",
+                    "cells": cells, "claims": claims,
+                    "anchor": f"resonance-{row['dataset']}" if row.get("dataset") else
+                              "resonance-fig8"})
+    columns = [text_html(label) for label in resonance.TREND_MEASURES.values()]
+    return {"rows": out, "columns": columns}
 
 
 def resonance_context(rcfg, figures, check=None, curve=None, check_figure=None):
@@ -345,28 +386,31 @@ def resonance_context(rcfg, figures, check=None, curve=None, check_figure=None):
                          "sigma_peak": f"{m['sigma_peak'][i]:.3f}",
                          "up": f"{m['sigma_jump_up'][i]:.3f}",
                          "down": f"{m['sigma_jump_down'][i]:.3f}",
-                         "length": f"{m['jump_length'][i]:.3f}"})
-        figs.append({"id": f"resonance-{name}", "title": fcfg["title"], "caption": fcfg["caption"],
-                     "note": fcfg["note"], "figure": path,
-                     "vary": _RES_SYMBOL.get(vary, symbol(vary)) if vary else "",
+                         "length": f"{m['jump_length'][i]:.3f}",
+                         "height": f"{m['jump_up_height'][i]:.4f}"})
+        figs.append({"id": f"resonance-{name}", "name": name, "title": fcfg["title"],
+                     "caption": text_html(fcfg["caption"]),
+                     "correction": text_html(fcfg.get("correction")),
+                     "note": text_html(fcfg["note"]), "figure": path,
+                     "vary": symbol(vary) if vary else "",
                      "grid": _fmt_list(values) if vary else "", "rows": rows})
-    trends = []
-    for row in resonance.trend_table(families, typical=typical):
-        measured = "; ".join(f"{k} = {_fmt_list(v, 3)}" for k, v in row["measured"].items())
-        trends.append({"figure": row["figure"], "trend": row["trend"], "measured": measured,
-                       "grid": _fmt_list(row["values"]) if row["values"] else "",
-                       "elasticity": (f"{row['elasticity']:+.2f}" if row["elasticity"] is not None
-                                      else ""),
-                       "holds": row["holds"], "note": row["note"]})
+    rows = resonance.trend_table(families, typical=typical)
+    trends = trends_context(rows)
+    n_claims = sum(len(r["claims"]) for r in rows)
+    n_fail = sum(c["verdict"] != "yes" for r in rows for c in r["claims"])
     coeffs = {}
     if typical is not None:
         coeffs = {k: f"{float(typical.attrs[k]):.6g}" for k in resonance.COEFFICIENTS
                   if k in typical.attrs}
         coeffs["ratio"] = f"{float(typical.attrs['Omega2']) / float(typical.attrs['Omega1']):.4f}"
-    out = {"note": rcfg["note"], "figures": figs, "trends": trends, "coeffs": coeffs,
+    out = {"note": text_html(rcfg["note"]), "figures": figs, "trends": trends, "coeffs": coeffs,
            "a0": f"{rcfg['a0']:g}", "damping": f"{rcfg['damping']:g}",
            "epsilon": f"{rcfg['epsilon']:g}", "scaling": f"{rcfg['scaling']:g}",
-           "n_fail": sum(not t["holds"] for t in trends), "check": None}
+           "normalisation": rcfg.get("normalisation", "paper"),
+           "normalisation_text": text_html(
+               resonance.NORMALISATIONS[rcfg.get("normalisation", "paper")]),
+           "eq33": rcfg.get("eq33", "printed"),
+           "n_fail": n_fail, "n_claims": n_claims, "check": None}
     if check is not None:
         a = check.attrs
         rows = []
@@ -404,4 +448,173 @@ def resonance_context(rcfg, figures, check=None, curve=None, check_figure=None):
             "shift": (f"{-float(check.attrs['detuning_error']):+.3f}"
                       if "detuning_error" in check.attrs else None),
         }
+    return out
+
+
+# --- the assumptions behind the verdicts ---------------------------------------------------
+
+
+def shape_trends_context(rows):
+    """The mode-shape claims of Figs. 5-7.
+
+    ``rows`` from :func:`flexarm.studies.shape_trends.shape_trend_table`.
+    """
+    out = []
+    for r in rows:
+        per = []
+        for label, v in r["per_normalisation"].items():
+            modes = []
+            for n, vals, ok in v["modes"]:
+                modes.append({"mode": n, "numbers": _fmt_list(vals, 3), "ok": ok})
+            per.append({"label": text_html(label), "holds": v["holds"], "modes": modes})
+        out.append({"figure": r["figure"], "dataset": r["dataset"], "quote": r["quote"],
+                    "reading": text_html(r["reading"]), "grid": _fmt_list(r["values"]),
+                    "per": per, "verdict": r["verdict"], "kind": r["kind"]})
+    return {"rows": out, "n_fail": sum(r["verdict"] != "yes" for r in out)}
+
+
+def orthogonality_context(ds):
+    """Mass-weighted cosine matrices (:func:`flexarm.studies.assumptions.orthogonality_dataset`)."""
+    cases = []
+    for c in range(ds.sizes["case"]):
+        C = ds.cosine.values[c]
+        n = C.shape[0]
+        rows = [{"mode": i + 1,
+                 "cells": [{"text": f"{C[i, j]:+.3f}" if abs(C[i, j]) >= 5e-4 or i == j
+                            else f"{C[i, j]:.0e}", "diag": i == j,
+                            "big": i != j and abs(C[i, j]) >= 0.1} for j in range(n)]}
+                for i in range(n)]
+        model, op = str(ds.model.values[c]), str(ds.operator.values[c])
+        cases.append({"model": model, "operator": op,
+                      "operator_text": text_html(str(ds.attrs.get(f"operator_{op}", op))),
+                      "beta": ", ".join(f"{b:.4f}" for b in ds.beta_bar.values[c]),
+                      "rows": rows, "max": float(ds.max_off_diagonal.values[c]),
+                      "max_text": f"{float(ds.max_off_diagonal.values[c]):.2g}"})
+    paper = [c for c in cases if c["model"] != "continuum"]
+    cont = [c for c in cases if c["model"] == "continuum"]
+    return {"cases": cases, "n_modes": int(ds.sizes["mode_i"]),
+            "paper_lo": f"{min(c['max'] for c in paper):.2f}" if paper else None,
+            "paper_hi": f"{max(c['max'] for c in paper):.2f}" if paper else None,
+            "continuum": f"{max(c['max'] for c in cont):.0e}" if cont else None}
+
+
+def normalisation_context(ds, rcfg):
+    """The trend claims of the parameter families under each mode normalisation.
+
+    Returns rows (one per claim) with a verdict per normalisation, and the claims whose
+    verdict depends on the normalisation.
+    """
+    from flexarm.physics import resonance
+
+    norms = [str(n) for n in ds.normalisation.values]
+    figures = []
+    for name in dict.fromkeys(str(f) for f in ds.figure.values):
+        sel = np.asarray(ds.figure.values == name)
+        vary = str(ds.vary.values[sel][0])
+        values = ds.value.values[sel]
+        per_norm = {}
+        for k, norm in enumerate(norms):
+            metrics = {m: ds[m].values[k][sel] for m in
+                       ("b_peak", "sigma_peak", "sigma_jump_up", "sigma_jump_down",
+                        "jump_length", "jump_up_height")}
+            found = resonance.trend_rows(vary, values, metrics)
+            if found is None:
+                continue
+            per_norm[norm] = (found, metrics, ds.scale.values[k][sel])
+        if not per_norm:
+            continue
+        fig, claims0 = next(iter(per_norm.values()))[0]
+        order = np.argsort(values, kind="stable")
+        for ci, claim in enumerate(claims0):
+            cells = []
+            for norm in norms:
+                (_, claims), metrics, scale = per_norm[norm]
+                c = claims[ci]
+                shown = dict.fromkeys(r["metric"] for r in c["readings"])
+                cells.append({"normalisation": norm, "verdict": c["verdict"],
+                              "measures": [{"label": text_html(resonance.TREND_MEASURES.get(
+                                            m, m)), "text": _arrow(metrics[m][order])}
+                                           for m in shown],
+                              "scale": _arrow(scale[order], 3)})
+            verdicts = {cell["verdict"] for cell in cells}
+            figures.append({"figure": fig, "config": name, "vary": symbol(vary),
+                            "grid": _fmt_list(values[order]), "quote": claim["quote"],
+                            "cells": cells, "depends": len(verdicts) > 1,
+                            "all_yes": verdicts == {"yes"}})
+    depends = [f for f in figures if f["depends"]]
+    # which normalisation, if any, reproduces every claim of these figures
+    together = [n for i, n in enumerate(norms)
+                if figures and all(f["cells"][i]["verdict"] == "yes" for f in figures)]
+    return {"normalisations": [{"name": n, "text": text_html(resonance.NORMALISATIONS[n]),
+                                "chosen": n == rcfg.get("normalisation", "paper")}
+                               for n in norms],
+            "rows": figures, "depends": depends, "together": together,
+            "chosen": rcfg.get("normalisation", "paper")}
+
+
+def eq33_context(ds):
+    """Coefficients of eq. (33) as printed and consistent over alpha_L."""
+    names = [("ratio", r"$\Omega_2/\Omega_1$"), ("alpha2", r"$\alpha_2$"),
+             ("alpha3", r"$\alpha_3$"), ("k", "$k$"), ("Gamma", r"$\Gamma$")]
+    variants = [str(v) for v in ds.eq33.values]
+    rows = []
+    for j, aL in enumerate(ds.alpha_L.values):
+        cells = []
+        for n, _ in names:
+            vals = [float(ds[n].values[i, j]) for i in range(len(variants))]
+            same = np.allclose(vals, vals[0], rtol=1e-9, atol=0)
+            cells.append({"numbers": [f"{v:.5g}" for v in vals], "same": bool(same)})
+        rows.append({"alpha_L": f"{aL:g}", "cells": cells})
+    k_cons = ds["k"].sel(eq33="consistent").values if "consistent" in variants else None
+    return {"variants": variants, "columns": [text_html(t) for _, t in names], "rows": rows,
+            "k_max_dev": (f"{float(np.max(np.abs(k_cons - 1))):.1e}" if k_cons is not None
+                          else None)}
+
+
+def trace_links(items, *, report_dir, commit, repository_url=None):
+    """Links beside a table or figure: its datasets, snapshot files, rules and scripts.
+
+    Parameters
+    ----------
+    items : list of dict
+        ``{"path": dataset path, "snapshot": snapshot file or None, "rule": name,
+        "rule_file": path, "rule_line": int, "script": path or None}``, paths relative to
+        the workflow's root (where ``results/`` is).
+    report_dir : str
+        The report's folder, relative to the same root (``results/report``).
+    commit : str
+        The commit of the provenance block.
+    repository_url : str, optional
+        Base URL of the repository (e.g. ``https://github.com/owner/flexarm``): rules and
+        scripts then link to ``{url}/blob/{commit}/{path}#L{line}``; without it, to the
+        files of the checkout the report was made in (relative links).
+
+    Returns
+    -------
+    list of dict
+        ``{"label", "href", "kind"}`` for the template.
+    """
+    def local(path):
+        return Path(os.path.relpath(path, report_dir)).as_posix()
+
+    def code(path, line=None):
+        if repository_url and commit and "unknown" not in commit:
+            rev = commit.removesuffix("+dirty")
+            return f"{repository_url.rstrip('/')}/blob/{rev}/{path}" + (f"#L{line}" if line
+                                                                      else "")
+        return local(path)
+
+    out, seen = [], set()
+    for it in items:
+        for kind, href, label in (
+            ("data", local(it["path"]), it["path"]),
+            ("snapshot", local(it["snapshot"]) if it.get("snapshot") else None,
+             it.get("snapshot")),
+            ("rule", code(it["rule_file"], it.get("rule_line")), f"rule {it['rule']}"),
+            ("script", code(it["script"]) if it.get("script") else None, it.get("script")),
+        ):
+            if href is None or (kind, href) in seen:
+                continue
+            seen.add((kind, href))
+            out.append({"kind": kind, "href": href, "label": label})
     return out

@@ -26,21 +26,21 @@ from flexarm.view.plots import save_svg  # also sets the Agg backend, SVG hash s
 
 __all__ = ["VARY_LABELS", "plot_family", "plot_fig8", "plot_numerical_check"]
 
-#: Plain-text symbols of the quantities a family can vary (legend titles).
+#: Mathtext symbols of the quantities a family can vary (legend titles).
 VARY_LABELS = {
-    "alpha_m1": "α_m1 (payload mass, link 1)",
-    "alpha_m2": "α_m2 (payload mass)",
-    "alpha_M": "α_M (mass density ratio)",
-    "alpha_L": "α_L (length ratio)",
-    "chi": "χ (flexural ratio)",
-    "alpha1": "α₁ (set directly)",
-    "alpha3": "α₃ (set directly)",
-    "mu2": "μ₂ (damping)",
-    "a0": "a₀ (link-1 amplitude)",
+    "alpha_m1": r"$\alpha_{m1}$ (joint mass)",
+    "alpha_m2": r"$\alpha_{m2}$ (payload mass)",
+    "alpha_M": r"$\alpha_M$ (mass density ratio)",
+    "alpha_L": r"$\alpha_L$ (length ratio)",
+    "chi": r"$\chi$ (flexural ratio)",
+    "alpha1": r"$\alpha_1$ (set directly)",
+    "alpha3": r"$\alpha_3$ (set directly)",
+    "mu2": r"$\mu_2$ (damping)",
+    "a0": r"$a_0$ (link-1 amplitude)",
 }
 
-X_LABEL = "detuning σ [-]"
-Y_LABEL = "amplitude of link 2, b [-]"
+X_LABEL = r"detuning $\sigma$ [-]"
+Y_LABEL = r"amplitude of link 2, $b$ [-]"
 _FIGSIZE = (6.4, 4.4)
 _DASH = (0, (4, 2.5))
 
@@ -158,7 +158,8 @@ def plot_fig8(ds, out_path, *, title, caption=None):
         handles.append(Line2D([], [], color=jump, lw=1.4, marker=">", ms=5,
                               label="jump (B: up, E: down)"))
     a0, mu2 = ds.attrs.get("a0"), ds.attrs.get("mu2")
-    held = None if a0 is None or mu2 is None else f"a₀ = {float(a0):g}, μ₂ = {float(mu2):g}"
+    held = None if a0 is None or mu2 is None else \
+        f"$a_0$ = {float(a0):g}, $\\mu_2$ = {float(mu2):g}"
     # the upper right is empty for a softening curve (it bends to lower sigma)
     ax.legend(handles=handles, fontsize=8, loc="upper right", framealpha=0.9, title=held,
               title_fontsize=8)
@@ -182,7 +183,9 @@ def plot_family(ds, out_path, *, vary, title):
     ``ds`` is a :func:`flexarm.physics.resonance.frequency_response_family` dataset (dimensions
     ``(vary, point)``).  Curves are coloured in the order of the values (dark: smallest);
     stable solid, unstable dashed, saddle nodes as open circles; the legend gives the
-    values.
+    values, and each curve is also labelled with its value at its peak (the upper saddle
+    node E, or the peak when the curve has no fold), so that curves that nearly coincide
+    (Fig. 14) can still be told apart.
     """
     if vary not in ds.dims:
         raise ValueError(f"dataset has no dimension {vary!r} (dims: {list(ds.dims)})")
@@ -192,7 +195,7 @@ def plot_family(ds, out_path, *, vary, title):
     order = np.argsort(vals, kind="stable")
     cols = _colors(vals.size)
     fig, ax = plt.subplots(figsize=_FIGSIZE)
-    value_handles = []
+    value_handles, peaks = [], []
     for rank, i in enumerate(order):
         c = ds.isel({vary: int(i)})
         col = cols[rank]
@@ -201,9 +204,17 @@ def plot_family(ds, out_path, *, vary, title):
         ax.plot(c["sigma"].values[sn], c["b"].values[sn], "o", ms=5, mfc="white", mec=col,
                 mew=1.3, zorder=5)
         value_handles.append(Line2D([], [], color=col, lw=2.0, label=f"{vals[i]:g}"))
+        peaks.append((_scalar(c, "sigma_jump_down"), _scalar(c, "b_jump_down"),
+                      _scalar(c, "sigma_peak"), _scalar(c, "b_peak"), f"{vals[i]:g}", col))
     sig = np.asarray(ds["sigma"].values, dtype=float)
     ax.set_xlim(float(np.nanmin(sig)), float(np.nanmax(sig)))
     ax.set_ylim(0, 1.1 * float(np.nanmax(ds["b"].values)))
+    for s_e, b_e, s_p, b_p, text, col in peaks:
+        s0, b0 = (s_e, b_e) if np.isfinite(s_e) and np.isfinite(b_e) else (s_p, b_p)
+        ax.annotate(text, (s0, b0), xytext=(-6, 0), textcoords="offset points", ha="right",
+                    va="center", fontsize=7.5, color=col, fontweight="bold", zorder=7,
+                    bbox={"boxstyle": "round,pad=0.12", "fc": "white", "ec": "none",
+                          "alpha": 0.85})
     # legends outside, right: the curves of a family fill the axes, whatever the values
     leg = ax.legend(handles=value_handles, title=VARY_LABELS.get(vary, vary).replace(" (", "\n("),
                     fontsize=8, title_fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0),
@@ -252,19 +263,20 @@ def plot_numerical_check(curve_ds, sweep_up_ds, sweep_down_ds, out_path, *, titl
     fig, ax = plt.subplots(figsize=(_FIGSIZE[0], _FIGSIZE[1] + 0.8))
     sigma, b = curve_ds["sigma"].values, curve_ds["b"].values
     _draw_curve(ax, sigma, b, curve_ds["stable"].values, color="0.15",
-                label="perturbation, eqs. (57)-(58)")
+                label="perturbation, eqs. (57)–(58)")
     sn = np.asarray(curve_ds["saddle_node"].values, dtype=bool)
     ax.plot(sigma[sn], b[sn], "o", ms=5, mfc="white", mec="0.15", mew=1.3, zorder=5)
     shift = _frequency_shift(curve_ds, (sweep_up_ds, sweep_down_ds)) if show_shifted else None
     if shift is not None and shift != 0.0:
         _draw_curve(ax, sigma - shift, b, curve_ds["stable"].values, color="#8e44ad",
                     lw=1.1, zorder=1, alpha=0.85,
-                    label=f"same, moved by the next-order link-1 shift (Δσ = {-shift:+.3f})")
+                    label=rf"same, moved by the next-order link-1 shift "
+                          rf"($\Delta\sigma$ = {-shift:+.3f})")
     ymax = 1.08 * float(np.nanmax(b))
     lo, hi = float(np.nanmin(sigma)), float(np.nanmax(sigma))
     flagged = []
-    styles = (("up-sweep (σ increasing)", "^", "#1f77b4", sweep_up_ds),
-              ("down-sweep (σ decreasing)", "v", "#d35400", sweep_down_ds))
+    styles = ((r"up-sweep ($\sigma$ increasing)", "^", "#1f77b4", sweep_up_ds),
+              (r"down-sweep ($\sigma$ decreasing)", "v", "#d35400", sweep_down_ds))
     for label, marker, col, sw in styles:
         if sw is None or sw.sizes.get("sigma", 0) == 0:
             continue

@@ -21,31 +21,32 @@ tolerances:
 studies:
   table1:
     title: Table 1
-    caption: Variation of nondimensional eigenfrequency parameter with tip mass parameter (alpha_m2)
+    caption: Variation of nondimensional eigenfrequency parameter with tip mass parameter ($\alpha_{m2}$)
     vary: [alpha_m2]
     values: [0, 0.1, 0.2, 0.5, 1, 2, 5, 10, 15, 20]
     published: table1
   table2:
     title: Table 2
-    caption: Variation of nondimensional eigenfrequency parameter with system mass parameter (alpha_m1 and alpha_m2)
+    caption: Variation of nondimensional eigenfrequency parameter with system mass parameter ($\alpha_{m2}$ and $\alpha_{m2}$)
+    correction: the caption names $\alpha_{m2}$ twice; the table varies $\alpha_{m1} = \alpha_{m2}$
     vary: [alpha_m1, alpha_m2]
     values: [0.1, 0.2, 0.5, 1, 2, 5, 10, 15, 20]
     published: table2
   table3:
     title: Table 3
-    caption: Variation of nondimensional eigenfrequency parameter with flexural rigidity ratio (chi)
+    caption: Variation of nondimensional eigenfrequency parameter with flexural rigidity ratio ($\chi$)
     vary: [chi]
     values: [0.5, 0.75, 1, 1.25, 1.5, 2]
     published: table3
   table4:
     title: Table 4
-    caption: Variation of nondimensional eigenfrequency parameter with nondimensional mass density parameter (alpha_M)
+    caption: Variation of nondimensional eigenfrequency parameter with nondimensional mass density parameter ($\alpha_M$)
     vary: [alpha_M]
     values: [0.5, 0.75, 1, 1.25, 1.5, 2]
     published: table4
   table5:
     title: Table 5
-    caption: Variation of nondimensional eigenfrequency parameter with nondimensional length parameter (alpha_L)
+    caption: Variation of nondimensional eigenfrequency parameter with nondimensional length parameter ($\alpha_L$)
     vary: [alpha_L]
     # 0.5 is not printed: it is the value that reproduces the row printed as 0.75 (data/errata.yaml).
     values: [0.25, 0.5, 0.75, 1, 1.25, 1.5]
@@ -62,7 +63,8 @@ mode_shapes:
     values: [1]
   fig5:
     title: Fig. 5
-    caption: Effect of mass (alpha_m1 = alpha_m2) on eigenspectrums of two-link manipulator
+    caption: Effect of mass () on eigenspectrums of two-link manipulator
+    correction: the symbol in the parentheses is lost in the text of the paper; the figure varies $\alpha_{m1} = \alpha_{m2}$
     note: Chosen from Table 2's grid.
     vary: [alpha_m1, alpha_m2]
     values: [0.5, 1, 5]
@@ -74,10 +76,15 @@ mode_shapes:
     values: [0.5, 1, 2]
   fig7:
     title: Fig. 7
-    caption: Effect of mass density on first four mode shapes of flexible two-link manipulator
+    caption: Effect of mass density () on first four mode shapes of flexible two-link manipulator
+    correction: the symbol in the parentheses is lost in the text of the paper; the figure varies $\alpha_M$
     note: Chosen from Table 4's grid.
     vary: [alpha_M]
     values: [0.5, 1, 2]
+
+# Orthogonality of the first modes (the assumption behind the one-mode projection, eqs. 31-32).
+orthogonality:
+  n_modes: 4
 
 # Figure 3: static deflection under gravity (SPEC section 5). The paper does not state m1, m2.
 static_deflection:
@@ -87,9 +94,10 @@ static_deflection:
   alpha_m1: 1.0
   alpha_m2: 1.0
   cases:
-    - {label: "E1 I1 > E2 I2", E1: 2.0e+11, E2: 1.0e+11}
-    - {label: "E1 I1 = E2 I2", E1: 2.0e+11, E2: 2.0e+11}
-    - {label: "E1 I1 < E2 I2", E1: 1.0e+11, E2: 2.0e+11}
+    # The paper (Sec. 4.1) gives E for the first two cases; the third is chosen here.
+    - {label: "$E_1 I_1 > E_2 I_2$", E1: 2.0e+11, E2: 1.0e+11, from_paper: true}
+    - {label: "$E_1 I_1 = E_2 I_2$", E1: 2.0e+11, E2: 2.0e+11, from_paper: true}
+    - {label: "$E_1 I_1 < E_2 I_2$", E1: 1.0e+11, E2: 2.0e+11, from_paper: false}
 
 # Figures 8-15: the 3:1 internal resonance (SPEC section 6). The paper gives no values for
 # its curves; these are chosen to show the phenomena and the report says so.
@@ -99,11 +107,18 @@ resonance:
   epsilon: 0.1
   a0: 0.02
   damping: 0.1
+  # Mode normalisation of the coefficients (paper: B1 = 1), and those the report compares.
+  normalisation: paper
+  normalisations: [paper, tip, max_displacement, modal_mass]
+  # Eq. (33) as printed, or written consistently for alpha_L != 1; the grid of the comparison.
+  eq33: printed
+  eq33_alpha_L: [0.25, 0.5, 0.75, 1.0, 1.25, 1.5]
   note: >-
-    The paper's u1(0) = 0.1 means a0 = 1 in the convention u1 = epsilon a cos (P = (a/2)
-    e^{i phi}), ten times link 1's escape amplitude with the computed alpha1; a0 = 0.02 is
-    the largest round value inside the weakly nonlinear range of every curve and still gives
-    two saddle nodes. Damping mu2 = 0.1 as in the paper.
+    The paper's $u_1(0) = 0.1$ means $a_0 = 1$ in the convention $u_1 = \varepsilon a
+    \cos(\omega\tau + \phi)$ ($P = (a/2) e^{i\phi}$), ten times link 1's escape amplitude
+    with the computed $\alpha_1$; $a_0 = 0.02$ is the largest round value inside the weakly
+    nonlinear range of every curve and still gives two saddle nodes. Damping
+    $\mu_2 = 0.1$ as in the paper.
   figures:
     fig8:
       title: Fig. 8
@@ -120,37 +135,41 @@ resonance:
       caption: Effect of nondimensional mass density on frequency response curve of second link
       vary: alpha_M
       values: [0.75, 1.0, 1.25, 1.5]
-      note: alpha_M = 0.5 bends the curve back to sigma = 0.5 and is left out for legibility (the trend is the same).
+      note: $\alpha_M = 0.5$ bends the curve back to $\sigma = 0.5$ and is left out for legibility (the trend is the same).
     fig11:
       title: Fig. 11
       caption: Effect of flexural ratio on frequency response curve of second link
       vary: chi
       values: [0.75, 1.0, 1.25, 1.5]
-      note: chi = 0.5 has no saddle node at a0 = 0.02.
+      note: $\chi = 0.5$ has no saddle node at $a_0 = 0.02$.
     fig12:
       title: Fig. 12
-      caption: Effect of geometric nonlinearity due to axial stretching (alpha1) of second link on frequency response characteristics
+      caption: Effect of geometric nonlinearity due to axial stretching ($\alpha_1$) of second ink on frequency response characteristics
+      correction: >-
+        “ink” stands for “link” in the text of the paper, and $\alpha_1$ is the stretching
+        coefficient of link 1 (eq. 33: $A_1$, $I_1$, $\psi_1$), not of the second link: the
+        figure shows the effect of link 1's nonlinearity
       vary: alpha1
       values: [2500.0, 3000.0, 3500.0, 4000.0]
-      note: alpha1 set directly around its computed value 3374.6.
+      note: $\alpha_1$ set directly around its computed value 3374.6.
     fig13:
       title: Fig. 13
-      caption: Effect of geometric nonlinearity due to axial stretching alpha3 of second link on frequency response characteristics
+      caption: Effect of geometric nonlinearity due to axial stretching $\alpha_3$ of second link on frequency response characteristics
       vary: alpha3
       values: [50.0, 100.0, 150.0, 200.0]
-      note: alpha3 set directly around its computed value 93.6.
+      note: $\alpha_3$ set directly around its computed value 93.6.
     fig14:
       title: Fig. 14
-      caption: Effect of damping on frequency response curve of second link
+      caption: Effect of damping on frequency response curve of second link.
       vary: mu2
       values: [0.08, 0.09, 0.1, 0.11, 0.12]
-      note: '"Slight" changes, +-20 % about the paper''s 0.1.'
+      note: '“Slight” changes, $\pm 20\,\%$ about the paper''s 0.1.'
     fig15:
       title: Fig. 15
       caption: Effect of amplitude of link 1 on frequency response curve of second link
       vary: a0
       values: [0.016, 0.018, 0.02, 0.022]
-      note: All inside the weakly nonlinear range (a0 <= 0.023).
+      note: All inside the weakly nonlinear range ($a_0 \le 0.023$).
   check:
     sigma: {start: 0.8, stop: 3.2, num: 25}
     sigmas_per_job: 5

@@ -22,6 +22,8 @@ __all__ = [
     "DEFAULT_EPSILON",
     "DEFAULT_SCALING",
     "MAX_CANCELLATION",
+    "EQ33_VARIANTS",
+    "NORMALISATIONS",
     "PAPER_BEAM",
     "PAPER_U1_0",
     "amplitude_from_initial_displacement",
@@ -30,6 +32,7 @@ __all__ = [
     "coefficients",
     "derived_coefficients",
     "escape_amplitude",
+    "mode_scale",
     "psi1",
     "psi2",
 ]
@@ -85,6 +88,25 @@ DEFAULT_A0 = 0.02
 COEFFICIENTS = ("Omega1", "Omega2", "alpha1", "alpha2", "alpha3", "k", "Gamma")
 
 _GL_ORDER = 64
+
+#: Mode normalisations of :func:`coefficients`: name -> the quantity of the first mode
+#: held fixed as the parameters vary (each scaled so that it coincides with the paper's
+#: B1 = 1 at all parameters 1); TeX in $...$.
+NORMALISATIONS = {
+    "paper": r"$B_1 = 1$, the paper's ($\psi_1 = \sin - \sinh + B_2 (\cos - \cosh)$, eq. 29)",
+    "tip": r"tip displacement $W_1(1) + W_{2c}(\alpha_L)$ held fixed",
+    "max_displacement": r"largest $|w|$ along the arm held fixed",
+    "modal_mass": r"modal mass $\int \psi_1^2 + \alpha_M \alpha_L \int \psi_2^2$ held fixed",
+}
+
+#: Variants of the coefficients of eq. (33): name -> what it is (TeX in $...$).
+EQ33_VARIANTS = {
+    "printed": "eq. (33) as printed (no $\\alpha_L$ factors)",
+    "consistent": r"eq. (33) written with link 2's shape in units of $L_1$: "
+                  r"$\Omega_2^2 / \alpha_L^4$, $\alpha_2 \alpha_L$, $\alpha_3 / \alpha_L^6$",
+}
+
+_MAX_POINTS = 2001
 
 
 # ---------------------------------------------------------------------------------------
@@ -165,6 +187,8 @@ def coefficients(
     length1=PAPER_BEAM["length1"],
     length2=PAPER_BEAM["length2"],
     quadrature_order=_GL_ORDER,
+    normalisation="paper",
+    eq33="printed",
 ):
     """Coefficients of the modal equations (31)-(32) and of the slow flow, at any point.
 
@@ -183,12 +207,24 @@ def coefficients(
     quadrature_order : int
         Gauss-Legendre points on [0, 1]; 64 integrates these entire functions to
         rounding (tested against 32 and 128 points and against ``scipy.integrate.quad``).
+    normalisation : str
+        Scale of the mode shape, one of :data:`NORMALISATIONS` (default ``"paper"``,
+        B1 = 1): the shape is multiplied by ``mode_scale(p) / mode_scale(all ones)``
+        (:func:`mode_scale`), so every normalisation gives the same coefficients at all
+        parameters 1 and differs from the paper's only in how the mode's scale follows
+        the parameters.  ``alpha1``, ``alpha3`` and ``Gamma`` scale with its square, the
+        others are unchanged; with a0 held fixed in modal units this changes the
+        response curves of Figs. 9-11.
+    eq33 : {"printed", "consistent"}
+        Coefficients of eq. (33) as printed, or written consistently for alpha_L != 1
+        (Notes; :data:`EQ33_VARIANTS`).  The two agree at alpha_L = 1.
 
     Returns
     -------
     dict of ndarray
         ``Omega1, Omega2, alpha1, alpha2, alpha3, k, Gamma`` [-] and the mode data
-        ``beta_bar, B2, C1, C2, C3, delta``, each of the broadcast parameter shape.
+        ``beta_bar, B2, C1, C2, C3, delta`` and ``scale`` (the factor applied to the
+        B1 = 1 shape), each of the broadcast parameter shape.
 
     Notes
     -----
@@ -209,6 +245,14 @@ def coefficients(
     1/alpha_L^4 in Omega2^2 and alpha_L in alpha2, and k = 1 no longer holds.  No figure
     varies alpha_L.  For all parameters 1: Omega2/Omega1 = 2.98917 (SPEC: 2.989).
 
+    ``eq33="consistent"`` writes link 2's equation (26) with ``x2 = L2 xi`` and
+    ``w2 = L1 r psi2(xi) u2`` (psi2 is the system mode in units of L1, like psi1) in the
+    time ``tau`` of link 1: ``E2 I2 / (rho2 A2 L2^4)`` gives ``(chi/alpha_M) / alpha_L^4``
+    in Omega2^2, the base rotation ``x2 w1'(L1)`` gives ``alpha_L xi psi1'(1)`` in alpha2,
+    and the stretching term ``(3/2) E2 A2 w2'^2 w2''`` gives alpha3 a factor
+    ``1 / alpha_L^6`` (with A2 L2^2 / I2 kept as printed).  With it ``k = 1`` holds at every
+    alpha_L (the check above), as it must for the exact first mode.
+
     References
     ----------
     Paper eqs. (29)-(33), (56)-(58); SPEC.md section 6.
@@ -226,6 +270,11 @@ def coefficients(
     order = int(quadrature_order)
     if order < 8:
         raise ValueError(f"quadrature_order must be >= 8, got {quadrature_order!r}")
+    if normalisation not in NORMALISATIONS:
+        raise ValueError(f"normalisation must be one of {', '.join(NORMALISATIONS)}; "
+                         f"got {normalisation!r}")
+    if eq33 not in EQ33_VARIANTS:
+        raise ValueError(f"eq33 must be one of {', '.join(EQ33_VARIANTS)}; got {eq33!r}")
     p = modal.validate_parameters(
         alpha_m1=alpha_m1, alpha_m2=alpha_m2, alpha_M=alpha_M, alpha_L=alpha_L, chi=chi
     )
@@ -233,7 +282,7 @@ def coefficients(
     bb = modal.eigenvalues(am1, am2, aM, aL, ch, model=model, n_modes=1)[..., 0]
     with np.errstate(over="ignore", invalid="ignore"):  # overflow is refused below, by name
         out = _project(bb, am1, am2, aM, aL, ch, model, scaling, area_over_inertia1,
-                       area_over_inertia2, length1, length2, order, p)
+                       area_over_inertia2, length1, length2, order, p, normalisation, eq33)
     for name in COEFFICIENTS:
         bad = ~np.isfinite(out[name])
         if np.any(bad):
@@ -243,18 +292,25 @@ def coefficients(
 
 
 def _project(bb, am1, am2, aM, aL, ch, model, scaling, area_over_inertia1, area_over_inertia2,
-             length1, length2, order, p):
+             length1, length2, order, p, normalisation="paper", eq33="printed"):
     """The projection of :func:`coefficients` (checked arguments)."""
     B2, C1, C2, C3 = np.moveaxis(modal.mode_constants(bb, am1, am2, aM, aL, ch, model=model), -1, 0)
     delta = (aM / ch) ** 0.25 * aL
     x, w = _gauss_legendre(order)
     e = (...,) + (None,)  # quadrature axis last
-    P1 = [psi1(x, bb[e], B2[e], derivative=n) for n in (0, 1, 2)]
+    scale = np.ones_like(bb)
+    if normalisation != "paper":
+        one = np.ones(())
+        bb0 = modal.eigenvalues(one, one, one, one, one, model=model, n_modes=1)[..., 0]
+        c0 = modal.mode_constants(bb0, one, one, one, one, one, model=model)
+        ref = mode_scale(bb0, *c0, one, one, one, normalisation=normalisation)
+        scale = mode_scale(bb, B2, C1, C2, C3, aM, aL, ch, normalisation=normalisation) / ref
+    P1 = [scale[e] * psi1(x, bb[e], B2[e], derivative=n) for n in (0, 1, 2)]
     P2 = [
-        psi2(x, bb[e], B2[e], C1[e], C2[e], C3[e], delta[e], aL[e], derivative=n)
+        scale[e] * psi2(x, bb[e], B2[e], C1[e], C2[e], C3[e], delta[e], aL[e], derivative=n)
         for n in (0, 1, 2, 4)
     ]
-    _check_cancellation(bb * delta, (C1, C2, C3), P2[0], p)
+    _check_cancellation(bb * delta, (C1, C2, C3), P2[0] / scale[e], p)  # B1 = 1 shape
     N1 = P1[0] ** 2 @ w
     N2 = P2[0] ** 2 @ w
     omega1_sq = bb**4  # int psi1'''' psi1 / N1 with psi1'''' = bb^4 psi1
@@ -270,7 +326,11 @@ def _project(bb, am1, am2, aM, aL, ch, model, scaling, area_over_inertia1, area_
         * ((P2[1] ** 2 * P2[2] * P2[0]) @ w)
         / N2
     )
-    alpha2 = psi1(1.0, bb, B2, derivative=1) * ((x * P2[0]) @ w) / N2
+    alpha2 = scale * psi1(1.0, bb, B2, derivative=1) * ((x * P2[0]) @ w) / N2
+    if eq33 == "consistent":
+        omega2_sq = omega2_sq / aL**4
+        alpha2 = alpha2 * aL
+        alpha3 = alpha3 / aL**6
     out = {
         "Omega1": np.sqrt(omega1_sq),
         "Omega2": np.sqrt(omega2_sq),
@@ -279,7 +339,7 @@ def _project(bb, am1, am2, aM, aL, ch, model, scaling, area_over_inertia1, area_
         "alpha3": alpha3,
     }
     out.update(derived_coefficients(out))
-    out.update(beta_bar=bb, B2=B2, C1=C1, C2=C2, C3=C3, delta=delta)
+    out.update(beta_bar=bb, B2=B2, C1=C1, C2=C2, C3=C3, delta=delta, scale=scale)
     return out
 
 
@@ -303,6 +363,40 @@ def _check_cancellation(z, constants, psi, params):
             f"the resonance coefficients lose accuracy at {_point(params, bad)}: link 2's "
             f"mode shape cancels by a factor {worst:.3g} (at most {MAX_CANCELLATION:g} keeps "
             f"them to about 1e-10); outside the domain of the resonance model")
+def mode_scale(beta_bar, B2, C1, C2, C3, alpha_M, alpha_L, chi, *, normalisation):
+    """Factor that makes the B1 = 1 first mode satisfy a normalisation [-].
+
+    ``normalisation`` (:data:`NORMALISATIONS`): ``"paper"`` 1; ``"tip"``
+    ``1 / |W1(1) + W2c(alpha_L)|``; ``"max_displacement"`` ``1 / max |w|`` along the arm
+    (``w = W1`` on link 1, ``W1(1) + W2c`` on link 2, on 2001 points per link);
+    ``"modal_mass"`` ``1 / sqrt(int psi1^2 + alpha_M alpha_L int psi2^2)`` (the
+    projection's own mass: psi1 on link 1, psi2 in link 2's frame, eqs. 29-30).
+    Arguments broadcast (the first mode's root and constants, and the parameters).
+    """
+    bb, B2, C1, C2, C3, aM, aL, ch = np.broadcast_arrays(
+        *(np.asarray(v, dtype=float) for v in (beta_bar, B2, C1, C2, C3, alpha_M, alpha_L, chi)))
+    if normalisation == "paper":
+        return np.ones_like(bb)
+    e = (...,) + (None,)
+    delta = (aM / ch) ** 0.25 * aL
+    joint = psi1(1.0, bb, B2)
+    slope = psi1(1.0, bb, B2, derivative=1)
+    if normalisation == "tip":
+        tip = joint + psi2(1.0, bb, B2, C1, C2, C3, delta, aL) + aL * slope
+        return 1.0 / np.abs(tip)
+    if normalisation == "max_displacement":
+        g = np.linspace(0.0, 1.0, _MAX_POINTS)
+        w1 = psi1(g, bb[e], B2[e])
+        w2 = joint[e] + psi2(g, bb[e], B2[e], C1[e], C2[e], C3[e], delta[e], aL[e]) \
+            + g * aL[e] * slope[e]
+        return 1.0 / np.maximum(np.abs(w1).max(-1), np.abs(w2).max(-1))
+    if normalisation == "modal_mass":
+        x, w = _gauss_legendre(_GL_ORDER)
+        n1 = psi1(x, bb[e], B2[e]) ** 2 @ w
+        n2 = psi2(x, bb[e], B2[e], C1[e], C2[e], C3[e], delta[e], aL[e]) ** 2 @ w
+        return 1.0 / np.sqrt(n1 + aM * aL * n2)
+    raise ValueError(f"normalisation must be one of {', '.join(NORMALISATIONS)}; "
+                     f"got {normalisation!r}")
 
 
 def derived_coefficients(coeffs):

@@ -36,10 +36,13 @@ from flexarm.physics.resonance.slowflow import (
 __all__ = [
     "DEFAULT_FIGURE_STUDIES",
     "FAMILY_QUANTITIES",
+    "TREND_CLAIMS",
+    "TREND_MEASURES",
     "curve_metrics",
     "frequency_response",
     "frequency_response_family",
     "summary",
+    "trend_rows",
     "trend_table",
 ]
 
@@ -393,7 +396,7 @@ def frequency_response_family(vary, values, *, base=None, alpha1=None, alpha3=No
 
 
 # ---------------------------------------------------------------------------------------
-# Trends (SPEC section 6, last list)
+# Trends (SPEC section 6, last list; the paper's Sec. 4.3 and Conclusions)
 # ---------------------------------------------------------------------------------------
 
 
@@ -422,20 +425,129 @@ def _monotone(x, sign):
     return bool(x.size >= 2 and np.all(np.isfinite(d)) and np.all(sign * d > 0))
 
 
-#: The trends the paper states (Sec. 4.3, SPEC section 6), keyed by the varied quantity:
-#: (figure, text, list of (metric, direction)).  Direction +1: increases with the value.
-_TRENDS = {
-    "alpha_m2": ("Fig. 9", "peak amplitude falls as alpha_m2 grows", [("b_peak", -1)]),
-    "alpha_M": ("Fig. 10", "peak amplitude rises as alpha_M grows", [("b_peak", +1)]),
-    "chi": ("Fig. 11", "peak amplitude rises with chi and the jump-up moves to higher frequency",
-            [("b_peak", +1), ("sigma_jump_up", +1)]),
-    "alpha1": ("Fig. 12", "larger alpha1: sharp rise of amplitude and a shift of the curve",
-               [("b_peak", +1), ("sigma_peak", 0)]),
-    "alpha3": ("Fig. 13", "larger alpha3: shorter jump", [("jump_length", -1)]),
-    "mu2": ("Fig. 14", "slightly more damping: large fall of the peak", [("b_peak", -1)]),
-    "a0": ("Fig. 15", "larger link-1 amplitude: large rise of b, jump at higher frequency",
-           [("b_peak", +1), ("sigma_jump_up", +1)]),
+#: Measures of :func:`curve_metrics` that the trend table reports, name -> label [unit]
+#: (mathematics in $...$, TeX).
+TREND_MEASURES = {
+    "b_peak": "peak $b$ [-]",
+    "sigma_peak": "$\\sigma$ at the peak [-]",
+    "sigma_jump_up": "jump-up $\\sigma_B$ [-]",
+    "jump_length": "hysteresis width $\\sigma_B - \\sigma_E$ [-]",
+    "jump_up_height": "jump-up height $\\Delta b$ [-]",
 }
+
+#: What the paper states about Figs. 8-15 (Sec. 4.3 and the Conclusions), keyed by the
+#: quantity varied.  Each claim: the quote, where it is, and its readings
+#: ``(metric, direction, label)`` (direction +1: the metric increases with the value, -1:
+#: decreases, 0: moves monotonically either way).  A claim with several readings of one
+#: word (Fig. 13's "jump length") is reported per reading.
+TREND_CLAIMS = {
+    "alpha_m2": ("Fig. 9", [
+        {"quote": "The maximum amplitude of the steady-state response decreases as the mass "
+                  "parameter of the payload is increased.", "source": "Sec. 4.3",
+         "readings": [("b_peak", -1, "peak $b$ falls")]},
+    ]),
+    "alpha_M": ("Fig. 10", [
+        {"quote": "However, the maximum amplitude tends to increase with the beam mass "
+                  "density parameter.", "source": "Sec. 4.3",
+         "readings": [("b_peak", +1, "peak $b$ rises")]},
+    ]),
+    "chi": ("Fig. 11", [
+        {"quote": "The increase in flexural rigidity ratio tends to increase the amplitude of "
+                  "the system, and the jump-up phenomena start at higher frequencies",
+         "source": "Sec. 4.3",
+         "readings": [("b_peak", +1, "peak $b$ rises"),
+                      ("sigma_jump_up", +1, "jump-up $\\sigma_B$ rises")]},
+    ]),
+    "alpha1": ("Fig. 12", [
+        {"quote": "A sharp increase in amplitude of system response along with the shifting "
+                  "of response curve is observed with the increase in nonlinear coefficient "
+                  "associated with link 1.", "source": "Sec. 4.3",
+         "readings": [("b_peak", +1, "peak $b$ rises"),
+                      ("sigma_peak", 0, "the curve shifts ($\\sigma$ at the peak moves)")]},
+        {"quote": "The system experiences jump phenomenon at higher frequencies for larger "
+                  "values of flexural rigidity ratio and nonlinearity coefficient associated "
+                  "with first link.", "source": "Conclusions, item 3",
+         "readings": [("sigma_jump_up", +1, "jump-up $\\sigma_B$ rises")]},
+    ]),
+    "alpha3": ("Fig. 13", [
+        {"quote": "the response curve witnesses substantial decrease in jump length with the "
+                  "increase in cubic nonlinear coefficient associated with link 2.",
+         "source": "Sec. 4.3",
+         "readings": [("jump_length", -1, "jump length read as the hysteresis width "
+                                          "$\\sigma_B - \\sigma_E$: falls"),
+                      ("jump_up_height", -1, "jump length read as the height of the jump "
+                                             "up: falls")],
+         "any": True},
+        {"quote": "The payload mass parameter and nonlinearity coefficient associated with "
+                  "second link tend to decrease the peak amplitude of steady-state response "
+                  "of the system.", "source": "Conclusions, item 3",
+         "readings": [("b_peak", -1, "peak $b$ falls")]},
+    ]),
+    "mu2": ("Fig. 14", [
+        {"quote": "the slight increase in damping parameter results in large reduction of peak "
+                  "amplitude of the system.", "source": "Sec. 4.3",
+         "readings": [("b_peak", -1, "peak $b$ falls")], "elasticity": True},
+    ]),
+    "a0": ("Fig. 15", [
+        {"quote": "A large variation in amplitude of second link is observed for a slight "
+                  "increase in excitation. Also, the jump phenomenon starts at the higher "
+                  "frequency for larger amplitude of first link.", "source": "Sec. 4.3",
+         "readings": [("b_peak", +1, "peak $b$ rises"),
+                      ("sigma_jump_up", +1, "jump-up $\\sigma_B$ rises")], "elasticity": True},
+    ]),
+}
+
+_FIG8_CLAIM = {
+    "quote": "For the steady-state response the system exhibits spring softening behavior as "
+             "shown in Fig. 8 in which the bending represents the presence of nonlinearity in "
+             "the system. Jump-up and jump-down phenomenon, represented by dotted arrow, is "
+             "observed at the critical points, B and E", "source": "Sec. 4.3"}
+
+
+def _claim_verdict(claim, m):
+    """Readings of one claim on sorted metrics: list of dicts and the verdict."""
+    readings = []
+    for metric, direction, label in claim["readings"]:
+        x = m[metric]
+        ok = (_monotone(x, +1) or _monotone(x, -1)) if direction == 0 else _monotone(x, direction)
+        readings.append({"metric": metric, "direction": direction, "label": label,
+                         "holds": ok})
+    oks = [r["holds"] for r in readings]
+    if all(oks):
+        verdict = "yes"
+    elif claim.get("any") and any(oks):
+        verdict = "depends on the reading"
+    else:
+        verdict = "no"
+    return readings, verdict
+
+
+def trend_rows(vary, values, metrics):
+    """The claims about one family, measured: ``(figure, claims)`` or None.
+
+    ``metrics`` maps metric names (:func:`curve_metrics`) to arrays over ``values``;
+    both are sorted here.  Each claim of the result has ``quote, source, readings``
+    (``metric, direction, label, holds``), ``verdict`` (``"yes"``, ``"no"`` or
+    ``"depends on the reading"``) and ``elasticity`` (d ln b_peak / d ln value, mean
+    over the curves, for the claims about a "large" or "sharp" change; else None).
+    """
+    if vary not in TREND_CLAIMS:
+        return None
+    fig, claims = TREND_CLAIMS[vary]
+    vals = np.asarray(values, dtype=float)
+    order = np.argsort(vals, kind="stable")
+    vals = vals[order]
+    m = {n: np.asarray(v, dtype=float)[order] for n, v in metrics.items()}
+    out = []
+    for claim in claims:
+        readings, verdict = _claim_verdict(claim, m)
+        el = None
+        if claim.get("elasticity") and np.all(vals > 0) and np.all(m["b_peak"] > 0) \
+                and vals.size >= 2:
+            el = float(np.mean(np.diff(np.log(m["b_peak"])) / np.diff(np.log(vals))))
+        out.append({"quote": claim["quote"], "source": claim["source"], "readings": readings,
+                    "verdict": verdict, "elasticity": el})
+    return fig, out
 
 
 def trend_table(families, typical=None):
@@ -447,68 +559,63 @@ def trend_table(families, typical=None):
         Datasets of :func:`frequency_response_family` (any keys, e.g. ``"fig9"``); the
         varied quantity is read from ``attrs["vary"]``.
     typical : xarray.Dataset, optional
-        The Fig. 8 curve (:func:`frequency_response`): adds the softening trend (curve
-        bends to lower sigma: peak left of the backbone start; two saddle nodes with
+        The Fig. 8 curve (:func:`frequency_response`): adds the softening claim (the
+        curve bends to lower sigma: peak left of the backbone start; two saddle nodes,
         jump-up right of jump-down).
 
     Returns
     -------
     list of dict
-        One row per trend: ``figure, vary, values, trend, measured`` (metric -> list of
-        numbers per curve), ``elasticity`` (d ln metric / d ln value, mean over the
-        curves, for b_peak rows), ``holds`` (bool) and ``note``.
+        One row per figure: ``figure, vary, values, dataset, measured`` (metric -> list
+        of numbers per curve, every metric of :data:`TREND_MEASURES` plus
+        ``sigma_jump_down``), ``claims`` (:func:`trend_rows`) and ``holds`` (every
+        claim's verdict is "yes").
 
     Notes
     -----
     A "rise"/"fall" holds when the metric is strictly monotone over the values in that
-    direction; a "shift" holds when sigma_peak is strictly monotone either way.
-    "Large"/"sharp" are not tested as such; the elasticity is given instead (the peak
-    is ``b_max = |Gamma| a0^3 / (8 Omega2 mu2)`` exactly, so its elasticity is -1 in
-    mu2 and +3 in a0).
+    direction; a "shift" when it is strictly monotone either way.  "Large"/"sharp" are
+    not tested as such; the elasticity is given instead (the peak is
+    ``b_max = |Gamma| a0^3 / (8 Omega2 mu2)`` exactly, so its elasticity is -1 in mu2 and
+    +3 in a0).
     """
     rows = []
     if typical is not None:
         m = curve_metrics(typical)
         n_sn = int(np.asarray(typical["saddle_node"].values).sum())
-        holds = bool(m["sigma_peak"][0] < m["sigma_backbone"][0] and n_sn == 2
-                     and m["sigma_jump_up"][0] > m["sigma_jump_down"][0])
-        rows.append({"figure": "Fig. 8", "vary": "none", "values": [],
-                     "trend": "softening: the curve bends to lower frequency; jump-up and "
-                              "jump-down at two saddle-nodes",
-                     "measured": {"sigma_backbone": m["sigma_backbone"].tolist(),
-                                  "sigma_peak": m["sigma_peak"].tolist(),
-                                  "sigma_jump_up": m["sigma_jump_up"].tolist(),
-                                  "sigma_jump_down": m["sigma_jump_down"].tolist(),
-                                  "saddle_nodes": [n_sn]},
-                     "elasticity": None, "holds": holds, "note": ""})
+        readings = [
+            {"metric": "sigma_peak", "direction": None, "holds":
+             bool(m["sigma_peak"][0] < m["sigma_backbone"][0]),
+             "label": "softening: the peak lies at lower $\\sigma$ than the backbone's start"},
+            {"metric": "saddle_nodes", "direction": None, "holds":
+             bool(n_sn == 2 and m["sigma_jump_up"][0] > m["sigma_jump_down"][0]),
+             "label": "two saddle nodes, the jump up (B) at higher $\\sigma$ than the "
+                      "jump down (E)"},
+        ]
+        verdict = "yes" if all(r["holds"] for r in readings) else "no"
+        measured = {n: m[n].tolist() for n in TREND_MEASURES}
+        measured.update(sigma_backbone=m["sigma_backbone"].tolist(),
+                        sigma_jump_down=m["sigma_jump_down"].tolist(), saddle_nodes=[n_sn])
+        rows.append({"figure": "Fig. 8", "vary": "none", "values": [], "measured": measured,
+                     "claims": [{**_FIG8_CLAIM, "readings": readings, "verdict": verdict,
+                                 "elasticity": None}],
+                     "holds": verdict == "yes", "dataset": None})
     for key, ds in families.items():
         vary = ds.attrs.get("vary")
-        if vary not in _TRENDS:
+        vals = np.asarray(ds[vary].values, dtype=float) if vary in ds.coords else None
+        if vals is None:
             continue
-        fig, text, checks = _TRENDS[vary]
-        vals = np.asarray(ds[vary].values, dtype=float)
-        order = np.argsort(vals)
-        vals = vals[order]
-        m = {n: v[order] for n, v in curve_metrics(ds).items()}
-        verdicts, notes = [], []
-        for metric, direction in checks:
-            if direction == 0:
-                ok = _monotone(m[metric], +1) or _monotone(m[metric], -1)
-            else:
-                ok = _monotone(m[metric], direction)
-            verdicts.append(ok)
-            if not ok:
-                word = {0: "monotone", 1: "increasing", -1: "decreasing"}[direction]
-                notes.append(f"{metric} is not {word}")
-        el = None
-        if np.all(vals > 0) and np.all(m["b_peak"] > 0) and vals.size >= 2:
-            el = float(np.mean(np.diff(np.log(m["b_peak"])) / np.diff(np.log(vals))))
-        measured = {metric: m[metric].tolist() for metric, _ in checks}
-        for extra in ("b_peak", "sigma_jump_up", "sigma_jump_down", "jump_length"):
-            measured.setdefault(extra, m[extra].tolist())
-        rows.append({"figure": fig, "vary": vary, "values": vals.tolist(), "trend": text,
-                     "measured": measured, "elasticity": el, "holds": bool(all(verdicts)),
-                     "note": "; ".join(notes), "dataset": key})
+        metrics = curve_metrics(ds)
+        found = trend_rows(vary, vals, metrics)
+        if found is None:
+            continue
+        fig, claims = found
+        order = np.argsort(vals, kind="stable")
+        measured = {n: metrics[n][order].tolist()
+                    for n in (*TREND_MEASURES, "sigma_jump_down")}
+        rows.append({"figure": fig, "vary": vary, "values": vals[order].tolist(),
+                     "measured": measured, "claims": claims,
+                     "holds": all(c["verdict"] == "yes" for c in claims), "dataset": key})
     return rows
 
 

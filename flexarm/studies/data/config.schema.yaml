@@ -135,21 +135,27 @@ properties:
         exclusiveMinimum: 0
         default: 9.81
       cases:
-        description: Rigidity cases, each {label, E1, E2} with Young's moduli in Pa.
+        description: >-
+          Rigidity cases, each {label, E1, E2, from_paper} with Young's moduli in Pa; the
+          paper gives E for the first two cases only.
         type: array
         minItems: 1
         default:
-          - {label: "E1 I1 > E2 I2", E1: 2.0e+11, E2: 1.0e+11}
-          - {label: "E1 I1 = E2 I2", E1: 2.0e+11, E2: 2.0e+11}
-          - {label: "E1 I1 < E2 I2", E1: 1.0e+11, E2: 2.0e+11}
+          - {label: "$E_1 I_1 > E_2 I_2$", E1: 2.0e+11, E2: 1.0e+11, from_paper: true}
+          - {label: "$E_1 I_1 = E_2 I_2$", E1: 2.0e+11, E2: 2.0e+11, from_paper: true}
+          - {label: "$E_1 I_1 < E_2 I_2$", E1: 1.0e+11, E2: 2.0e+11, from_paper: false}
         items:
           type: object
           additionalProperties: false
           required: [label, E1, E2]
           properties:
-            label: {description: "Name of the case.", type: string, minLength: 1}
+            label: {description: "Name of the case (mathematics in $...$, TeX).", type: string, minLength: 1}
             E1: {description: "Young's modulus of link 1 [Pa].", type: number, exclusiveMinimum: 0}
             E2: {description: "Young's modulus of link 2 [Pa].", type: number, exclusiveMinimum: 0}
+            from_paper:
+              description: The paper states these E values (false - chosen here; the report says so).
+              type: boolean
+              default: true
       n_points:
         description: Points per link of the drawn deflection.
         type: integer
@@ -164,6 +170,28 @@ properties:
         minimum: 1
         maximum: 1000
         default: 8
+  orthogonality:
+    description: >-
+      Mass-weighted orthogonality of the first modes (the "orthogonal property" behind the
+      one-mode projection of eqs. 31-32), paper's model and continuum arm, at all
+      parameters 1.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      n_modes:
+        description: Number of modes in the matrices.
+        type: integer
+        minimum: 2
+        maximum: 12
+        default: 4
+  repository_url:
+    description: >-
+      Base URL of the repository (e.g. https://github.com/owner/flexarm): the report then
+      links rules and scripts at the commit of its provenance block; "" links the files
+      of the checkout it was made in.
+    type: string
+    default: ""
   resonance:
     description: >-
       The 3:1 internal resonance (Figs. 8-15, SPEC section 6): coefficients, frequency
@@ -215,6 +243,39 @@ properties:
         minimum: 11
         maximum: 100001
         default: 401
+      normalisation:
+        description: >-
+          Mode normalisation of the coefficients (the quantity of the first mode held fixed
+          as the parameters vary; every choice equals the paper's B1 = 1 at all parameters
+          1): paper (B1 = 1), tip (tip displacement), max_displacement (largest |w|),
+          modal_mass (int psi1^2 + alpha_M alpha_L int psi2^2).
+        type: string
+        enum: [paper, tip, max_displacement, modal_mass]
+        default: paper
+      normalisations:
+        description: Normalisations under which the report shows the trend verdicts of Figs. 9-11.
+        type: array
+        minItems: 1
+        uniqueItems: true
+        default: [paper, tip, max_displacement, modal_mass]
+        items:
+          type: string
+          enum: [paper, tip, max_displacement, modal_mass]
+      eq33:
+        description: >-
+          Coefficients of eq. (33): printed, or consistent (link 2 in units of L1:
+          Omega2^2 / alpha_L^4, alpha2 alpha_L, alpha3 / alpha_L^6); equal at alpha_L = 1.
+        type: string
+        enum: [printed, consistent]
+        default: printed
+      eq33_alpha_L:
+        description: Length ratios at which the report compares the two variants of eq. (33).
+        type: array
+        minItems: 1
+        default: [0.25, 0.5, 0.75, 1.0, 1.25, 1.5]
+        items:
+          type: number
+          exclusiveMinimum: 0
       note:
         description: Why a0 and the damping were chosen (shown in the report).
         type: string
@@ -265,11 +326,15 @@ $defs:
         description: Heading of the figure (e.g. Fig. 9).
         type: string
       caption:
-        description: Caption (the paper's).
+        description: Caption, quoted from the paper (mathematics in $...$, TeX).
+        type: string
+        default: ""
+      correction:
+        description: What is wrong with the paper's caption, shown after the quote ("" - nothing).
         type: string
         default: ""
       note:
-        description: Why these values were chosen (shown in the report).
+        description: Why these values were chosen (shown in the report; mathematics in $...$).
         type: string
         default: ""
       vary:
@@ -296,11 +361,15 @@ $defs:
         type: string
         default: ""
       caption:
-        description: Caption (the paper's).
+        description: Caption, quoted from the paper (mathematics in $...$, TeX).
+        type: string
+        default: ""
+      correction:
+        description: What is wrong with the paper's caption, shown after the quote ("" - nothing).
         type: string
         default: ""
       note:
-        description: Why these values were chosen (shown in the report).
+        description: Why these values were chosen (shown in the report; mathematics in $...$).
         type: string
         default: ""
       vary:
@@ -379,7 +448,13 @@ $defs:
         type: string
         default: ""
       caption:
-        description: Caption of the table (the paper's, for the paper's tables).
+        description: >-
+          Caption of the table (quoted from the paper, for the paper's tables; mathematics
+          in $...$, TeX).
+        type: string
+        default: ""
+      correction:
+        description: What is wrong with the paper's caption, shown after the quote ("" - nothing).
         type: string
         default: ""
       vary:
