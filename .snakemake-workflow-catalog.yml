@@ -15,6 +15,7 @@ usage:
     conda: false
     apptainer: false
     apptainer+conda: false
-  # The HTML report is a rule of the workflow (results/report/index.html), not
-  # `snakemake --report`.
-  report: false
+  # The HTML report is a rule of the workflow (results/report/index.html); the figures and
+  # the report are also report() outputs with captions, so `snakemake --report report.zip`
+  # packages them with Snakemake's per-file provenance.
+  report: true

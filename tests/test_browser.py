@@ -171,6 +171,14 @@ def test_report_in_browser():
         assert not d["open"] and d["summary"], d
     studies = [s["id"] for s in findings["sections"] if "study" in s["classes"]]
     assert all(f"{s}-table" in {d["id"] for d in folded} for s in studies)
+    # every table and figure section has its trace: dataset, snapshot, rule and script
+    # (the links themselves resolve: checked above with every other local link)
+    traced = {}
+    for t in findings["trace"]:
+        traced.setdefault(t["section"], set()).update(t["kinds"])
+    for sec in findings["sections"]:
+        if sec["tables"] or sec["figures"]:
+            assert {"data", "snapshot", "rule", "script"} <= traced.get(sec["id"], set()), sec
 
 
 

@@ -49,12 +49,12 @@ def test_paper_modes_are_not_orthogonal_in_either_operator():
 
 
 def test_operators_differ_only_where_the_paper_lumps_mass():
-    # with no link-2 mass (alpha_M -> small) and no payload the two operators coincide up
-    # to the joint mass term, which both carry the same way
-    args = dict(n_modes=3, alpha_M=1e-6, alpha_m2=0.0)
+    # with little link-2 mass (alpha_M at the solver's lower bound 1e-3) and no payload the
+    # two operators nearly coincide: they differ only in where link 2's mass sits
+    args = dict(n_modes=3, alpha_M=1e-3, alpha_m2=0.0)
     _, Mp = orth.mass_matrix(model="published", operator="physical", **args)
     _, Mq = orth.mass_matrix(model="published", operator="paper", **args)
-    np.testing.assert_allclose(Mp, Mq, rtol=1e-4, atol=1e-4)
+    assert np.abs(Mp - Mq).max() < 0.01 * np.abs(Mp).max()
     _, Mr = orth.mass_matrix(model="published", operator="paper", n_modes=3)
     assert np.abs(Mr - orth.mass_matrix(model="published", n_modes=3)[1]).max() > 0.1
 

@@ -51,3 +51,8 @@ def test_trace_links_local_and_at_a_commit():
     assert remote[0]["href"] == "../figures/x.nc"              # data stays local
     # the same file twice is linked once
     assert len(trace_links(items * 2, report_dir="results/report", commit="abc")) == 4
+    # run outside the repository: the code is named, not linked (no path that depends on
+    # where the repository is)
+    away = trace_links([dict(items[0], code_is_local=False)], report_dir="results/report",
+                       commit="abc")
+    assert [(link["kind"], link["href"]) for link in away][2:] == [("rule", ""), ("script", "")]

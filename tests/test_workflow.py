@@ -1,8 +1,10 @@
 """The Snakemake workflow on a small config: chunking, NetCDF contents, report, bad config."""
 
+import json
 import shutil
 import subprocess
 import sys
+import zipfile
 from pathlib import Path
 
 import pytest
@@ -51,6 +53,7 @@ def built(tmp_path_factory):
     wd = make_workdir(tmp_path_factory.mktemp("wf"), SMALL)
     res = snakemake(wd)
     assert res.returncode == 0, res.stderr[-3000:]
+    (wd / "console.txt").write_text(res.stderr + res.stdout)
     return wd
 
 
@@ -98,7 +101,23 @@ def test_merged_study_and_report(built):
         assert f'src="figures/{fig}.svg"' in html
         assert (built / "results" / "report" / "figures" / f"{fig}.svg").stat().st_size > 1000
     assert "Chosen for the test." in html and "Paper model vs. continuum model" in html
-    assert "Trends stated in the paper, measured" in html and "peak amplitude falls" in html
+    assert "Trends stated in the paper, measured" in html
+    assert "The maximum amplitude of the steady-state response decreases" in html
+    # the assumptions behind the verdicts, each from its dataset
+    for section in ('id="orthogonality"', 'id="normalisation"', 'id="eq33"', 'id="shape-trends"'):
+        assert section in html
+    # beside each table and figure: dataset, snapshot file, rule and script
+    for href in ("../studies/table3.nc", "../snapshot/study.table3.csv",
+                 "../figures/shapes-figA.nc", "../snapshot/figure.shapes-figA.csv",
+                 "../figures/orthogonality.nc", "../snapshot/figure.orthogonality.csv"):
+        assert f'href="{href}"' in html, href
+        assert (built / "results" / "report" / href).exists(), href
+    # the workflow ran outside its repository: the code is named, relative to it, not linked
+    assert '<span class="trace-rule">rule merge_study</span>' in html
+    assert '<span class="trace-script">workflow/scripts/mode_shapes.py</span>' in html
+    # long tables folded, closed, with a summary first
+    assert '<details class="table" id="table3-table">' in html
+    assert "<summary><strong>Table 3, cell by cell</strong>" in html
     # the sweep ran as chained jobs: chunk 1 continued from chunk 0's state
     for d in ("up", "down"):
         assert (built / "results" / "resonance" / f"sweep-{d}" / "0001.json").exists()
@@ -111,8 +130,36 @@ def test_merged_study_and_report(built):
     manifest = (built / "results" / "snapshot" / "manifest.json").read_text()
     for name in ("figure.shapes-figA", "figure.static_deflection",
                  "figure.resonance-f8", "figure.resonance-f9", "figure.resonance-check",
-                 "study.sweep", "table.table3"):
+                 "study.sweep", "table.table3", "figure.orthogonality",
+                 "figure.resonance-normalisations", "figure.resonance-eq33"):
         assert f'"{name}"' in manifest
+
+
+@pytest.mark.slow
+def test_run_ends_with_the_headline(built):
+    summary = json.loads((built / "results" / "report" / "summary.json").read_text())
+    assert (summary["hit"], summary["total"]) == (36, 36)
+    last = (built / "console.txt").read_text().rstrip().splitlines()[-1]
+    assert last.startswith("36/36 printed cells reproduced -> results/report/index.html; ")
+    assert "against the reference:" in last
+    # a run that does not build the report does not print it
+    res = snakemake(built, "results/studies/sweep.nc")
+    assert res.returncode == 0 and "printed cells reproduced" not in res.stdout
+
+
+@pytest.mark.slow
+def test_snakemake_report_packages_figures_and_report(built):
+    res = snakemake(built, "--report", "report.zip")
+    assert res.returncode == 0, res.stderr[-3000:]
+    with zipfile.ZipFile(built / "report.zip") as z:
+        names = z.namelist()
+        page = z.read(next(n for n in names if n.endswith("/report.html"))).decode()
+    assert any(n.endswith("/index.html") for n in names)
+    for fig in ("shapes-figA", "resonance-f9", "study-table3", "continuum"):
+        assert any(n.endswith(f"/{fig}.svg") for n in names), fig
+    # each figure has its caption, the front page the workflow's description
+    assert "The paper" in page and "caption: " in page and "rebuilds, from first principles" in page
+    assert "Error loading caption" not in page
 
 
 def planned_jobs(workdir):

@@ -335,6 +335,8 @@ def dataset_names(cfg):
     names += [f"figure.resonance-{f}" for f in cfg["resonance"]["figures"]]
     if cfg["resonance"]["check"]["enabled"]:
         names += ["figure.resonance-check", "figure.resonance-check-curve"]
+    # the assumptions behind the verdicts (workflow/rules/assumptions.smk)
+    names += ["figure.orthogonality", "figure.resonance-normalisations", "figure.resonance-eq33"]
     return names
 
 

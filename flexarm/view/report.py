@@ -473,6 +473,11 @@ def shape_trends_context(rows):
     return {"rows": out, "n_fail": sum(r["verdict"] != "yes" for r in out)}
 
 
+def _small(x):
+    """Two decimals, or one significant digit with an exponent below 0.01."""
+    return f"{x:.2f}" if abs(x) >= 0.01 else f"{x:.0e}"
+
+
 def orthogonality_context(ds):
     """Mass-weighted cosine matrices (:func:`flexarm.studies.assumptions.orthogonality_dataset`)."""
     cases = []
@@ -489,13 +494,15 @@ def orthogonality_context(ds):
                       "operator_text": text_html(str(ds.attrs.get(f"operator_{op}", op))),
                       "beta": ", ".join(f"{b:.4f}" for b in ds.beta_bar.values[c]),
                       "rows": rows, "max": float(ds.max_off_diagonal.values[c]),
-                      "max_text": f"{float(ds.max_off_diagonal.values[c]):.2g}"})
+                      "first_row": float(np.max(np.abs(C[0, 1:]))) if n > 1 else 0.0,
+                      "max_text": _small(float(ds.max_off_diagonal.values[c]))})
     paper = [c for c in cases if c["model"] != "continuum"]
     cont = [c for c in cases if c["model"] == "continuum"]
     return {"cases": cases, "n_modes": int(ds.sizes["mode_i"]),
             "paper_lo": f"{min(c['max'] for c in paper):.2f}" if paper else None,
             "paper_hi": f"{max(c['max'] for c in paper):.2f}" if paper else None,
-            "continuum": f"{max(c['max'] for c in cont):.0e}" if cont else None}
+            "continuum": f"{max(c['max'] for c in cont):.0e}" if cont else None,
+            "first_row": (f"{max(c['first_row'] for c in paper):.2f}" if paper else None)}
 
 
 def normalisation_context(ds, rcfg):
@@ -577,9 +584,11 @@ def trace_links(items, *, report_dir, commit, repository_url=None):
     Parameters
     ----------
     items : list of dict
-        ``{"path": dataset path, "snapshot": snapshot file or None, "rule": name,
-        "rule_file": path, "rule_line": int, "script": path or None}``, paths relative to
-        the workflow's root (where ``results/`` is).
+        ``{"path": dataset path or None, "snapshot": snapshot file or None, "rule": name,
+        "rule_file": path, "rule_line": int (optional), "script": path or None,
+        "code_is_local": bool (optional, default True)}``; data paths relative to the
+        workflow's working directory (where ``results/`` is), code paths relative to the
+        repository.
     report_dir : str
         The report's folder, relative to the same root (``results/report``).
     commit : str
@@ -587,7 +596,9 @@ def trace_links(items, *, report_dir, commit, repository_url=None):
     repository_url : str, optional
         Base URL of the repository (e.g. ``https://github.com/owner/flexarm``): rules and
         scripts then link to ``{url}/blob/{commit}/{path}#L{line}``; without it, to the
-        files of the checkout the report was made in (relative links).
+        files of the checkout the report was made in (relative links) when the workflow
+        ran in the repository's root (``code_is_local``), else they are named without a
+        link (``href`` "").
 
     Returns
     -------
@@ -597,24 +608,26 @@ def trace_links(items, *, report_dir, commit, repository_url=None):
     def local(path):
         return Path(os.path.relpath(path, report_dir)).as_posix()
 
-    def code(path, line=None):
+    def code(path, line=None, is_local=True):
         if repository_url and commit and "unknown" not in commit:
             rev = commit.removesuffix("+dirty")
             return f"{repository_url.rstrip('/')}/blob/{rev}/{path}" + (f"#L{line}" if line
                                                                       else "")
-        return local(path)
+        return local(path) if is_local else ""   # "": named, not linked
 
     out, seen = [], set()
     for it in items:
         for kind, href, label in (
-            ("data", local(it["path"]), it["path"]),
+            ("data", local(it["path"]) if it.get("path") else None, it.get("path")),
             ("snapshot", local(it["snapshot"]) if it.get("snapshot") else None,
              it.get("snapshot")),
-            ("rule", code(it["rule_file"], it.get("rule_line")), f"rule {it['rule']}"),
-            ("script", code(it["script"]) if it.get("script") else None, it.get("script")),
+            ("rule", code(it["rule_file"], it.get("rule_line"), it.get("code_is_local", True)),
+             f"rule {it['rule']}"),
+            ("script", code(it["script"], None, it.get("code_is_local", True))
+             if it.get("script") else None, it.get("script")),
         ):
-            if href is None or (kind, href) in seen:
+            if href is None or (kind, href, label) in seen:
                 continue
-            seen.add((kind, href))
+            seen.add((kind, href, label))
             out.append({"kind": kind, "href": href, "label": label})
     return out

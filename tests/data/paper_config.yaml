@@ -160,7 +160,7 @@ resonance:
       note: $\alpha_3$ set directly around its computed value 93.6.
     fig14:
       title: Fig. 14
-      caption: Effect of damping on frequency response curve of second link.
+      caption: Effect of damping on frequency response curve of second link
       vary: mu2
       values: [0.08, 0.09, 0.1, 0.11, 0.12]
       note: '“Slight” changes, $\pm 20\,\%$ about the paper''s 0.1.'

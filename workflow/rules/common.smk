@@ -88,6 +88,13 @@ CONTINUUM_STUDIES = [
 RES = CFG["resonance"]
 RES_FIGURES = list(RES["figures"])
 CHECK = RES["check"]
+#: What the resonance jobs compute with (the figures, the check and the comparisons of
+#: normalisations and of eq. (33) have their own rules, so editing them reruns only those).
+RES_PARAMS = {
+    k: v
+    for k, v in RES.items()
+    if k not in ("figures", "check", "normalisations", "eq33_alpha_L", "note")
+}
 
 
 def _sweep_chunks():
@@ -145,3 +152,122 @@ def reference_state():
         f"{Path(p).name}:{Path(p).stat().st_size}:{Path(p).stat().st_mtime_ns}"
         for p in reference_files()
     )
+
+
+#: The datasets of the assumptions behind the verdicts (rules/assumptions.smk), by
+#: snapshot name.
+ASSUMPTIONS = {
+    "figure.orthogonality": "results/figures/orthogonality.nc",
+    "figure.resonance-normalisations": "results/figures/resonance-normalisations.nc",
+    "figure.resonance-eq33": "results/figures/resonance-eq33.nc",
+}
+
+
+# --- traceability: the links beside each table and figure of the report ------------------
+#: Whether the workflow runs in its repository's root: the report then links the rules and
+#: scripts it names (else it names them, relative to the repository, without a link).
+CODE_IS_LOCAL = REPO.resolve() == Path.cwd().resolve()
+
+
+def _rule_source(name):
+    """Rule file and script of rule ``name``, relative to the repository."""
+    made_by = workflow.get_rule(name)
+    rule_file = Path(str(made_by.snakefile)).resolve()
+    script = None
+    if made_by.script:
+        script = (rule_file.parent / str(made_by.script)).resolve()
+        script = script.relative_to(REPO.resolve()).as_posix()
+    return {
+        "rule_file": rule_file.relative_to(REPO.resolve()).as_posix(),
+        "script": script,
+        "code_is_local": CODE_IS_LOCAL,
+    }
+
+
+def _made_by(rule_name, path=None, snapshot=None):
+    return {"rule": rule_name, "path": path, "snapshot": snapshot, **_rule_source(rule_name)}
+
+
+def trace_items():
+    """What made each table and figure of the report: dataset, snapshot file, rule, script.
+
+    Keys are the report's items (``study:<name>``, ``shapes:<fig>``, ``resonance:<fig>``,
+    ``static``, ``continuum``, ``trends``, ``shape_trends``, ``check``, ``orthogonality``,
+    ``normalisation``, ``eq33``); paths are relative to the workflow's root.
+    """
+    snap = {path: f"results/snapshot/{name}.csv" for name, path in snapshot_inputs().items()}
+
+    def data(rule_name, path):
+        return _made_by(rule_name, path, snap.get(path))
+
+    out = {}
+    for s in STUDIES:
+        path = f"results/studies/{s}.nc"
+        out[f"study:{s}"] = [data("merge_study", path), _made_by("solve_chunk")]
+        if CFG["studies"][s]["published"]:
+            out[f"study:{s}"].append(data("compare_study", f"results/tables/{s}.nc"))
+        out[f"study:{s}"].append(_made_by("plot_study"))
+    for f in SHAPE_FIGURES:
+        out[f"shapes:{f}"] = [
+            data("mode_shapes", f"results/figures/shapes-{f}.nc"),
+            _made_by("plot_mode_shapes"),
+        ]
+    out["shape_trends"] = [
+        data("mode_shapes", f"results/figures/shapes-{f}.nc") for f in SHAPE_FIGURES
+    ] + [_made_by("report")]
+    out["static"] = [
+        data("static_deflection", "results/figures/static_deflection.nc"),
+        _made_by("plot_static"),
+    ]
+    out["continuum"] = [data("merge_study", f"results/studies/{s}.nc") for s in CONTINUUM_STUDIES]
+    out["continuum"].append(_made_by("plot_continuum"))
+    for f in RES_FIGURES:
+        out[f"resonance:{f}"] = [
+            data("resonance_figure", f"results/figures/resonance-{f}.nc"),
+            _made_by("plot_resonance"),
+        ]
+    out["trends"] = [
+        data("resonance_figure", f"results/figures/resonance-{f}.nc") for f in RES_FIGURES
+    ] + [_made_by("report")]
+    if CHECK["enabled"]:
+        out["check"] = [
+            data("resonance_check", "results/figures/resonance-check.nc"),
+            data("resonance_check", "results/figures/resonance-check-curve.nc"),
+            _made_by("resonance_sweep"),
+            _made_by("plot_resonance_check"),
+        ]
+    for key, rule_name, name in (
+        ("orthogonality", "orthogonality", "figure.orthogonality"),
+        ("normalisation", "resonance_normalisations", "figure.resonance-normalisations"),
+        ("eq33", "resonance_eq33", "figure.resonance-eq33"),
+    ):
+        out[key] = [data(rule_name, ASSUMPTIONS[name])]
+    return out
+
+
+def caption_rst(text):
+    """A config caption as reStructuredText, for the captions of `snakemake --report`."""
+    from flexarm.view.mathtext import rst
+
+    return rst(text)
+
+
+def print_headline():
+    """The run's last line: the printed cells reproduced, the report and the diff status.
+
+    Printed (at exit, after Snakemake's own summary) only when the report was a target.
+    """
+    import atexit
+    import json
+
+    summary = Path("results/report/summary.json")
+    if "results/report/index.html" not in workflow.dag.derived_targetfiles:
+        return
+    if not summary.exists():
+        return
+    s = json.loads(summary.read_text())
+    line = (
+        f"{s['hit']}/{s['total']} printed cells reproduced -> {s['index']}; "
+        f"against the reference: {s['diff']}"
+    )
+    atexit.register(print, line, flush=True)

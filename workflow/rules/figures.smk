@@ -41,12 +41,18 @@ rule plot_mode_shapes:
     input:
         "results/figures/shapes-{fig}.nc",
     output:
-        "results/report/figures/shapes-{fig}.svg",
+        report(
+            "results/report/figures/shapes-{fig}.svg",
+            caption="../report/shapes.rst",
+            category="Figs. 3-7",
+        ),
     log:
         "logs/plot_mode_shapes/{fig}.log",
     params:
         code=VIEW_HASH,
         fig=lambda w: CFG["mode_shapes"][w.fig],
+        caption=lambda w: caption_rst(CFG["mode_shapes"][w.fig]["caption"]),
+        correction=lambda w: caption_rst(CFG["mode_shapes"][w.fig]["correction"]),
     script:
         "../scripts/plot_mode_shapes.py"
 
@@ -55,12 +61,17 @@ rule plot_static:
     input:
         "results/figures/static_deflection.nc",
     output:
-        "results/report/figures/static_deflection.svg",
+        report(
+            "results/report/figures/static_deflection.svg",
+            caption="../report/static.rst",
+            category="Figs. 3-7",
+        ),
     log:
         "logs/plot_static.log",
     params:
         code=VIEW_HASH,
         cfg=CFG["static_deflection"],
+        caption=caption_rst(CFG["static_deflection"]["caption"]),
     script:
         "../scripts/plot_static.py"
 
@@ -69,7 +80,11 @@ rule plot_continuum:
     input:
         expand("results/studies/{study}.nc", study=CONTINUUM_STUDIES),
     output:
-        "results/report/figures/continuum.svg",
+        report(
+            "results/report/figures/continuum.svg",
+            caption="../report/continuum.rst",
+            category="Paper model vs. continuum model",
+        ),
     log:
         "logs/plot_continuum.log",
     params:

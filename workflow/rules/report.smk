@@ -11,12 +11,18 @@ rule plot_study:
         study="results/studies/{study}.nc",
         table=study_table,
     output:
-        "results/report/figures/study-{study}.svg",
+        report(
+            "results/report/figures/study-{study}.svg",
+            caption="../report/study.rst",
+            category="Tables 1-5",
+        ),
     log:
         "logs/plot_study/{study}.log",
     params:
         code=VIEW_HASH,
         study=lambda w: CFG["studies"][w.study],
+        caption=lambda w: caption_rst(CFG["studies"][w.study]["caption"]),
+        correction=lambda w: caption_rst(CFG["studies"][w.study]["correction"]),
     script:
         "../scripts/plot_study.py"
 
@@ -42,13 +48,21 @@ rule report:
             if CHECK["enabled"]
             else []
         ),
+        orthogonality=ASSUMPTIONS["figure.orthogonality"],
+        normalisations=ASSUMPTIONS["figure.resonance-normalisations"],
+        eq33=ASSUMPTIONS["figure.resonance-eq33"],
         errata=CFG["errata"],
         changes="results/report/changes.json",
         changes_fragment="results/report/changes_fragment.html",
         templates=sorted(str(p) for p in Path(REPO, "report", "templates").glob("*")),
     output:
-        index="results/report/index.html",
+        index=report(
+            "results/report/index.html",
+            caption="../report/report.rst",
+            category="Report",
+        ),
         changes="results/report/changes.html",
+        summary="results/report/summary.json",
     log:
         "logs/report.log",
     params:
@@ -57,5 +71,6 @@ rule report:
         config_hash=CONFIG_HASH,
         commit=GIT_COMMIT,
         template_dir=lambda w, input: str(Path(input.templates[0]).parent),
+        trace=lambda w: trace_items(),
     script:
         "../scripts/render_report.py"

@@ -15,7 +15,7 @@ rule resonance_figure:
         "logs/resonance_figure/{fig}.log",
     params:
         code=CODE_HASH,
-        res={k: v for k, v in RES.items() if k not in ("figures", "check")},
+        res=RES_PARAMS,
         fig=lambda w: RES["figures"][w.fig],
     script:
         "../scripts/resonance_figure.py"
@@ -36,7 +36,7 @@ rule resonance_sweep:
         chunk=r"\d{4}",
     params:
         code=CODE_HASH,
-        res={k: v for k, v in RES.items() if k not in ("figures", "check")},
+        res=RES_PARAMS,
         sigmas=lambda w: SWEEP[w.direction][int(w.chunk)],
     script:
         "../scripts/resonance_sweep.py"
@@ -53,7 +53,7 @@ rule resonance_check:
         "logs/resonance_check.log",
     params:
         code=CODE_HASH,
-        res={k: v for k, v in RES.items() if k not in ("figures", "check")},
+        res=RES_PARAMS,
     script:
         "../scripts/resonance_check.py"
 
@@ -62,12 +62,18 @@ rule plot_resonance:
     input:
         "results/figures/resonance-{fig}.nc",
     output:
-        "results/report/figures/resonance-{fig}.svg",
+        report(
+            "results/report/figures/resonance-{fig}.svg",
+            caption="../report/resonance.rst",
+            category="Figs. 8-15",
+        ),
     log:
         "logs/plot_resonance/{fig}.log",
     params:
         code=VIEW_HASH,
         fig=lambda w: RES["figures"][w.fig],
+        caption=lambda w: caption_rst(RES["figures"][w.fig]["caption"]),
+        correction=lambda w: caption_rst(RES["figures"][w.fig]["correction"]),
     script:
         "../scripts/plot_resonance.py"
 
@@ -77,7 +83,11 @@ rule plot_resonance_check:
         check="results/figures/resonance-check.nc",
         curve="results/figures/resonance-check-curve.nc",
     output:
-        "results/report/figures/resonance-check.svg",
+        report(
+            "results/report/figures/resonance-check.svg",
+            caption="../report/resonance_check.rst",
+            category="Figs. 8-15",
+        ),
     log:
         "logs/plot_resonance_check.log",
     params:
