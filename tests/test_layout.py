@@ -137,7 +137,9 @@ def test_every_data_file_of_the_package_goes_into_the_wheel():
             matched = set(folder.glob(pattern))
             assert matched, f"package-data {package}: {pattern!r} matches nothing"
             shipped |= matched
-    data_files = {p for p in PACKAGE.rglob("*") if p.is_file() and p.suffix not in (".py", ".pyc")}
+    # __pycache__ holds caches, not data: Python's *.pyc and numba's *.nbi/*.nbc
+    data_files = {p for p in PACKAGE.rglob("*") if p.is_file() and p.suffix != ".py"
+                  and "__pycache__" not in p.parts}
     assert data_files <= shipped, sorted(map(str, data_files - shipped))
 
 

@@ -539,10 +539,25 @@ def test_sweep_state_roundtrips_through_json_and_attrs(coeffs, tmp_path):
     st = res.read_sweep_state(path)
     assert st == f1 and json.loads(path.read_text())["y"] == f1["y"]      # exact floats
     second, f2 = _fast_sweep(coeffs, [2.3], state=st)
-    assert float(first.b[0]) == float(whole.b[0])
-    # link 1's period is re-measured at the chunk start: equal to integration accuracy
-    assert float(second.b[0]) == pytest.approx(float(whole.b[1]), rel=1e-9)
-    assert f2["tau"] == pytest.approx(final["tau"], rel=1e-9)
+    # the state carries link 1's period and the position in the sweep: chunked is whole,
+    # bit for bit, order included
+    assert f1["position"] == 1 and f1["period"] == final["period"] and f2 == final
+    for v in whole.variables:
+        joined = np.concatenate([first[v].values, second[v].values])
+        np.testing.assert_array_equal(joined, whole[v].values, err_msg=v)
+    assert list(second.order.values) == [1]
+    # a state without period or position (written by hand, or an older file): the
+    # period is measured from y and the order starts at 0
+    bare = {"tau": st["tau"], "y": st["y"]}
+    res.write_sweep_state(bare, tmp_path / "bare.json")
+    assert res.read_sweep_state(tmp_path / "bare.json") == {**bare, "escaped": False,
+                                                             "period": None, "position": 0}
+    third, _ = _fast_sweep(coeffs, [2.3], state=bare)
+    assert list(third.order.values) == [0]
+    assert float(third.b[0]) == pytest.approx(float(whole.b[1]), rel=1e-6)
+    for bad in ({"position": -1}, {"position": 1.5}, {"period": 0.0}, {"period": "x"}):
+        with pytest.raises(ValueError):
+            res.write_sweep_state({**bare, **bad}, tmp_path / "bad.json")
     # initial_state is a valid state file too; an escaped state stops the next chunk
     res.write_sweep_state(res.initial_state(1.5, coeffs, a0=A0, mu2=MU2), tmp_path / "i.json")
     assert res.read_sweep_state(tmp_path / "i.json")["escaped"] is False

@@ -124,6 +124,9 @@ def test_merged_study_and_report(built):
     with xr.open_dataset(built / "results" / "figures" / "resonance-check.nc") as ds:
         assert dict(ds.sizes) == {"direction": 2, "sigma": 2}
         assert float(abs(ds.relative_error).max()) < 0.1
+        # order: the position in each direction's whole sweep, across its jobs
+        assert ds.order.sel(direction="up").values.tolist() == [0, 1]
+        assert ds.order.sel(direction="down").values.tolist() == [1, 0]
     with xr.open_dataset(built / "results" / "figures" / "shapes-figA.nc") as ds:
         assert dict(ds.sizes) == {"curve": 2, "mode": 2, "position": 202}
         assert list(ds.parameter_value.values) == [0.5, 2.0]

@@ -255,8 +255,8 @@ def resonance_check_dataset(rcfg, up_chunks, down_chunks):
     """Merge the sweep chunks and set them against the perturbation curve.
 
     Returns ``(check, curve)``: ``check`` has dims ``direction`` (up, down) and ``sigma``
-    (ascending) with the integrated ``b``, the perturbation ``b_perturbation`` and their
-    relative errors; its attrs hold the escape check from the paper's stated initial state
+    (ascending) with the integrated ``b``, the perturbation ``b_perturbation``, their
+    relative errors and the coordinate ``order`` (position in that direction's sweep); its attrs hold the escape check from the paper's stated initial state
     (u1(0) = 0.1) and the validity range. ``curve`` is the perturbation curve over the
     sweep's range.
     """
@@ -270,9 +270,11 @@ def resonance_check_dataset(rcfg, up_chunks, down_chunks):
         ds = resonance.compare_with_perturbation(ds, coeffs).sortby("sigma")
         for k in [k for k in ds.attrs if k.startswith("final_")]:
             del ds.attrs[k]
-        parts.append(ds.expand_dims(direction=[direction]))
+        # order (the position in this direction's sweep) differs between the directions
+        parts.append(ds.reset_coords("order").expand_dims(direction=[direction]))
     check = xr.concat(parts, dim="direction", data_vars="all", coords="minimal",
                       compat="override", join="outer", combine_attrs="override")
+    check = check.set_coords("order")
     check["direction"].attrs.update(long_name="sweep direction", units="1")
     esc = resonance.escape_check(coeffs, u1_0=resonance.PAPER_U1_0, epsilon=rcfg["epsilon"],
                                  mu2=rcfg["damping"])

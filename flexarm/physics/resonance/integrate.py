@@ -117,6 +117,7 @@ def simulate_sweep(
     rtol=1e-9,
     escape_factor=2.0,
     max_nfev=20_000_000,
+    driver="compiled",
 ):
     """Integrate eqs. (31)-(32) over a sweep of detunings and measure b per detuning.
 
@@ -129,7 +130,9 @@ def simulate_sweep(
 
     is integrated with DOP853 (``rtol`` = 1e-9 by default: b changes by < 1e-4
     relative against 1e-10; ``atol = rtol * eps * 1e-3``) in windows of
-    ``window_periods`` periods of link 1.  Link 1 is undamped (mu1 = 0): it is held at
+    ``window_periods`` periods of link 1 (measured from its energy at the start of the
+    sweep, then carried in the state, so that a sweep split into chunks gives the same
+    numbers as in one piece).  Link 1 is undamped (mu1 = 0): it is held at
     its amplitude ``eps a0`` as the frequency response assumes.  Per window the complex
     Fourier coefficients of u1 and u2 at the link-1 frequency omega (exact,
     :func:`duffing_frequency`) and at 3 omega are computed (uniform samples over whole
@@ -161,25 +164,36 @@ def simulate_sweep(
         ``final_state`` of a previous chunk, e.g. via :func:`write_sweep_state` /
         :func:`read_sweep_state` or :func:`sweep_state`); default: ``u1 = eps a0``,
         rest elsewhere.  A state with ``"escaped": True`` (a previous chunk escaped)
-        gives all points NaN and ``escaped`` True without integrating.
+        gives all points NaN and ``escaped`` True without integrating.  A previous
+        chunk's state also holds ``"period"`` (link 1's period, measured from ``y``
+        when absent or None) and ``"position"`` (detunings swept before, default 0:
+        the first ``order``).
+    driver : {"compiled", "scipy"}
+        ``"compiled"`` (default): scipy's DOP853 algorithm compiled with numba
+        (:mod:`flexarm.physics.resonance._dop853`, about 200x faster); ``"scipy"``:
+        ``scipy.integrate.solve_ivp`` per window, the same steps to rounding (the
+        baseline of ``benchmarks/bench_resonance.py``).
 
     Returns
     -------
     results : xarray.Dataset
         On dimension ``sigma``: ``b`` (|3 omega coefficient of u2| / eps), ``b_phase``,
         ``a`` (|omega coefficient of u1| / eps), ``k_measured`` (omega coefficient of
-        u2 over that of u1), ``converged``, ``escaped``, ``tau_run``, ``nfev``.  The
-        attrs (all NetCDF-safe) include the final state as ``final_tau``,
-        ``final_y`` (4 floats) and ``final_escaped`` (0/1): :func:`sweep_state`.
+        u2 over that of u1), ``converged``, ``escaped``, ``tau_run``, ``nfev``, and
+        the coordinate ``order`` (position in the whole sweep).  The attrs (all
+        NetCDF-safe) include the final state as ``final_tau``, ``final_y`` (4 floats),
+        ``final_escaped`` (0/1), ``final_period`` and ``final_position``:
+        :func:`sweep_state`.
     final_state : dict
         JSON-ready state to continue the sweep in another job (``escaped`` flag);
         Python's JSON writes floats exactly, so a chunked sweep continues bit-exactly.
     """
     sig, eps, mu2, a0 = _sweep_arguments(sigmas, epsilon, mu2, a0, window_periods,
                                          samples_per_period, min_windows, max_windows)
+    settle = _settle_driver(driver)
     O1, a1, a2, a3 = (float(coeffs[n]) for n in ("Omega1", "alpha1", "alpha2", "alpha3"))
     c2 = 2 * eps**2 * mu2
-    tau, y = _start_state(state, eps, a0)
+    tau, y, T1, position = _start_state(state, eps, a0)
     esc1 = float(escape_amplitude(O1, a1))
     bound1 = escape_factor * max(esc1, abs(y[0]))
     atol = rtol * eps * 1e-3
@@ -189,7 +203,8 @@ def simulate_sweep(
     escaped = np.zeros(n, bool)
     nfev = np.zeros(n, int)
     prior_escape = bool(state is not None and state.get("escaped", False))
-    T1, _ = _link1_period(y, O1, a1)
+    if T1 is None:
+        T1, _ = _link1_period(y, O1, a1)
     lost = not np.isfinite(T1)  # link 1 is beyond its escape energy
     for i, s in enumerate(sig):
         if prior_escape:
@@ -204,7 +219,7 @@ def simulate_sweep(
                     y, tau, O1, a1, a2, a3, O2, c2, bound1, escape_factor, rtol, atol, max_nfev)
                 out["tau_run"][0] = tau_escape
             break
-        run = _settle(
+        run = settle(
             y, tau, T1, (O1, a1, a2, a3, O2, c2), eps=eps, bound1=bound1,
             escape_factor=escape_factor, window_periods=window_periods,
             samples_per_period=samples_per_period, tol=tol, min_windows=min_windows,
@@ -224,7 +239,7 @@ def simulate_sweep(
         out["b_phase"][i] = float(np.angle(c3_u2))
         out["a"][i] = abs(c1_u1) / eps
         out["k_measured"][i] = abs(c1_u2) / abs(c1_u1)
-    ds = _sweep_dataset(sig, out, conv, escaped, nfev, attrs={
+    ds = _sweep_dataset(sig, position, out, conv, escaped, nfev, attrs={
         "a0": a0,
         "epsilon": eps,
         "mu2": mu2,
@@ -234,9 +249,11 @@ def simulate_sweep(
         "convention": "u1 = eps a cos, b = |u2(3w)|/eps",
         "escape_amplitude_u1": esc1,
     })
-    final = {"tau": float(tau), "y": [float(v) for v in y], "escaped": bool(lost and escaped.any())}
+    final = {"tau": float(tau), "y": [float(v) for v in y], "escaped": bool(lost and escaped.any()),
+             "period": float(T1) if math.isfinite(T1) else None, "position": position + n}
     ds.attrs.update(final_tau=final["tau"], final_y=np.array(final["y"]),
-                    final_escaped=int(final["escaped"]))
+                    final_escaped=int(final["escaped"]), final_period=float(T1),
+                    final_position=final["position"])
     return ds, final
 
 
@@ -263,13 +280,44 @@ def _sweep_arguments(sigmas, epsilon, mu2, a0, window_periods, samples_per_perio
 
 
 def _start_state(state, eps, a0):
-    """(tau, y) to start from: ``state``, or u1 = eps a0 and rest elsewhere."""
+    """(tau, y, period, position) to start from: ``state``, or u1 = eps a0, rest elsewhere.
+
+    ``period`` is None when the state does not carry link 1's period.
+    """
     if state is None:
-        return 0.0, np.array([eps * a0, 0.0, 0.0, 0.0])
+        return 0.0, np.array([eps * a0, 0.0, 0.0, 0.0]), None, 0
     tau, y = float(state["tau"]), np.array(state["y"], dtype=float)
     if y.shape != (4,) or not np.all(np.isfinite(y)):
         raise ValueError("state['y'] must be 4 finite numbers")
-    return tau, y
+    period, position = _state_period_position(state, "state")
+    return tau, y, period, position
+
+
+def _state_period_position(state, where):
+    """The optional ``period`` (positive float, or None: not known) and ``position`` (int >= 0).
+
+    A NaN period (link 1 beyond its escape energy) reads as None: measured again, NaN again.
+    """
+    period = state.get("period")
+    if period is not None:
+        period = float(period)
+        if math.isnan(period):
+            period = None
+        elif not 0 < period < math.inf:
+            raise ValueError(f"{where}: 'period' must be a positive number, got {period!r}")
+    position = state.get("position", 0)
+    if isinstance(position, bool) or int(position) != position or position < 0:
+        raise ValueError(f"{where}: 'position' must be an integer >= 0, got {position!r}")
+    return period, int(position)
+
+
+def _settle_driver(driver):
+    """The function that settles one detuning: compiled (numba) or the solve_ivp loop."""
+    if driver == "compiled":
+        return _settle_compiled
+    if driver == "scipy":
+        return _settle
+    raise ValueError(f"driver must be 'compiled' or 'scipy', got {driver!r}")
 
 
 class _Settled(NamedTuple):
@@ -283,12 +331,29 @@ class _Settled(NamedTuple):
     status: str         # "ok", "budget" (evaluations spent), "escaped" or "failed"
 
 
+def _settle_compiled(y, tau, T1, system, *, eps, bound1, escape_factor, window_periods,
+                     samples_per_period, tol, min_windows, max_windows, rtol, atol, max_nfev):
+    """:func:`_settle` with the compiled driver (:func:`flexarm.physics.resonance._dop853.settle`)."""
+    from flexarm.physics.resonance import _dop853  # numba: only where a sweep runs
+
+    O2, a3 = system[4], system[3]
+    bound2 = escape_factor * max(float(escape_amplitude(O2, a3)), abs(y[2]))
+    status, tau, y, harmonics, converged, nfev = _dop853.settle(
+        y, tau, T1, system, eps=eps, bound1=bound1, bound2=bound2,
+        samples_per_period=samples_per_period, window_periods=window_periods, tol=tol,
+        min_windows=min_windows, max_windows=max_windows, rtol=rtol, atol=atol,
+        max_nfev=max_nfev)
+    return _Settled(tau, y, harmonics, converged, nfev, _dop853.STATUS[status])
+
+
 def _settle(y, tau, T1, system, *, eps, bound1, escape_factor, window_periods,
             samples_per_period, tol, min_windows, max_windows, rtol, atol, max_nfev):
     """Integrate at one detuning, window by window, until link 2's 3 omega harmonic settles.
 
     ``system`` is ``(Omega1, alpha1, alpha2, alpha3, Omega2, c2)`` with ``c2 = 2 eps^2 mu2``;
-    the settings are those of :func:`simulate_sweep`.
+    the settings are those of :func:`simulate_sweep`.  One ``solve_ivp`` call per window
+    and a Python right-hand side: the reference algorithm of the compiled driver
+    (:func:`_settle_compiled`) and the baseline of ``benchmarks/bench_resonance.py``.
     """
     O1, a1, a2, a3, O2, c2 = system
     bound2 = escape_factor * max(float(escape_amplitude(O2, a3)), abs(y[2]))
@@ -356,7 +421,7 @@ def _window_harmonics(sol, omega):
     return c1_u1, c1_u2, c3_u2
 
 
-def _sweep_dataset(sig, out, conv, escaped, nfev, attrs):
+def _sweep_dataset(sig, position, out, conv, escaped, nfev, attrs):
     """The result dataset of :func:`simulate_sweep` on dimension ``sigma``."""
     return xr.Dataset(
         {
@@ -389,7 +454,7 @@ def _sweep_dataset(sig, out, conv, escaped, nfev, attrs):
         },
         coords={
             "sigma": ("sigma", sig, {"long_name": "detuning sigma", "units": "1"}),
-            "order": ("sigma", np.arange(sig.size),
+            "order": ("sigma", position + np.arange(sig.size),
                       {"long_name": "position in the sweep", "units": "1"}),
         },
         attrs=attrs,
@@ -399,26 +464,34 @@ def _sweep_dataset(sig, out, conv, escaped, nfev, attrs):
 def sweep_state(ds):
     """The final state of a :func:`simulate_sweep` result, from its attrs (also reopened).
 
-    Returns ``{"tau", "y", "escaped"}`` with plain floats/bool, to pass as ``state`` to
+    Returns ``{"tau", "y", "escaped", "period", "position"}`` with plain floats, bool and
+    int (``period`` None when link 1 escaped: NaN in the attrs), to pass as ``state`` to
     the next chunk; equal to the ``final_state`` the sweep returned.
     """
+    a = ds.attrs
     try:
-        tau, y, esc = ds.attrs["final_tau"], ds.attrs["final_y"], ds.attrs["final_escaped"]
+        tau, y, esc = a["final_tau"], a["final_y"], a["final_escaped"]
+        period, position = a["final_period"], a["final_position"]
     except KeyError as exc:
         raise ValueError(f"not a simulate_sweep result (no {exc.args[0]!r} attribute)") from None
-    return {"tau": float(tau), "y": [float(v) for v in np.atleast_1d(y)], "escaped": bool(esc)}
+    period = float(period)
+    return {"tau": float(tau), "y": [float(v) for v in np.atleast_1d(y)], "escaped": bool(esc),
+            "period": period if math.isfinite(period) else None, "position": int(position)}
 
 
 def write_sweep_state(state, path):
     """Write a sweep state (``final_state``, :func:`initial_state`) as a small JSON file.
 
     Floats are written by :func:`json.dumps` (shortest repr, exact round trip); the file
-    is replaced atomically.  ``escaped`` defaults to False.
+    is replaced atomically.  ``escaped`` defaults to False, ``period`` to None (JSON
+    null, also for a NaN period: measured again by the next chunk), ``position`` to 0.
     """
     y = [float(v) for v in state["y"]]
     if len(y) != 4 or not all(math.isfinite(v) for v in y):
         raise ValueError("state['y'] must be 4 finite numbers")
-    out = {"tau": float(state["tau"]), "y": y, "escaped": bool(state.get("escaped", False))}
+    period, position = _state_period_position(state, "state")
+    out = {"tau": float(state["tau"]), "y": y, "escaped": bool(state.get("escaped", False)),
+           "period": period, "position": position}
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
@@ -428,12 +501,18 @@ def write_sweep_state(state, path):
 
 
 def read_sweep_state(path):
-    """Read a state written by :func:`write_sweep_state` (``{"tau", "y", "escaped"}``)."""
+    """Read a state written by :func:`write_sweep_state`.
+
+    Returns ``{"tau", "y", "escaped", "period", "position"}`` (``period`` None when the
+    file holds none).
+    """
     d = json.loads(Path(path).read_text())
     y = [float(v) for v in d["y"]]
     if len(y) != 4 or not all(math.isfinite(v) for v in y):
         raise ValueError(f"{path}: 'y' must be 4 finite numbers")
-    return {"tau": float(d["tau"]), "y": y, "escaped": bool(d.get("escaped", False))}
+    period, position = _state_period_position(d, str(path))
+    return {"tau": float(d["tau"]), "y": y, "escaped": bool(d.get("escaped", False)),
+            "period": period, "position": position}
 
 
 def _run_until_escape(
