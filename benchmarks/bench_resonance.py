@@ -3,11 +3,12 @@
 Both drivers integrate the same sweeps in this process: the default check (Fig. 8
 parameters, a0 = 0.02, mu2 = 0.1), up from the lower branch at the first detuning and down
 from the upper branch at the last, each sigma continuing from the previous one's state.
-The baseline is the original driver (``driver="scipy"``: one ``solve_ivp(method="DOP853")``
-call per window, a Python right-hand side per evaluation); the fast one (``driver=
-"compiled"``, the default) is the same algorithm compiled with numba.  Prints CPU seconds (time.process_time) of each, their ratio, the one-off
-cost of the compiled driver in this process (numba import and compilation or cache
-load), and how far the results differ.
+The baseline is the original driver (``driver="scipy"``: one
+``solve_ivp(method="DOP853")`` call per window, a Python right-hand side per evaluation);
+the fast one (``driver="compiled"``, the default) is the same algorithm compiled with
+numba.  Prints CPU seconds (time.process_time) of each, their ratio, the one-off cost of
+the compiled driver in this process (numba import and compilation or cache load), and how
+far the results differ.
 
     python benchmarks/bench_resonance.py [--num 25] [--repeat 3] [--baseline-repeat 1]
 """
@@ -99,7 +100,8 @@ def main():
     if d.max() > 0:
         print("              (a rounding-level difference decided a step: accepted by one driver"
               " and rejected by the other, or one more step to a window's end)")
-    print(f"load average (1, 5, 15 min) at the end: {', '.join(f'{x:.2f}' for x in os.getloadavg())}")
+    load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
+    print(f"load average (1, 5, 15 min) at the end: {load}")
     for v in ("converged", "escaped"):
         same = all(np.array_equal(a[v].values, b[v].values) for a, b in ((fu, bu), (fd, bd)))
         print(f"  {v:11s} {'identical' if same else 'DIFFERENT'}")

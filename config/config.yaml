@@ -170,4 +170,4 @@ resonance:
       note: All inside the weakly nonlinear range ($a_0 \le 0.023$).
   check:
     sigma: {start: 0.8, stop: 3.2, num: 25}
-    sigmas_per_job: 5
+    sigmas_per_job: 100

@@ -256,8 +256,9 @@ def resonance_check_dataset(rcfg, up_chunks, down_chunks):
 
     Returns ``(check, curve)``: ``check`` has dims ``direction`` (up, down) and ``sigma``
     (ascending) with the integrated ``b``, the perturbation ``b_perturbation``, their
-    relative errors and the coordinate ``order`` (position in that direction's sweep); its attrs hold the escape check from the paper's stated initial state
-    (u1(0) = 0.1) and the validity range. ``curve`` is the perturbation curve over the
+    relative errors and the coordinate ``order`` (position in that direction's sweep); its
+    attrs hold the escape check from the paper's stated initial state (u1(0) = 0.1) and the
+    validity range. ``curve`` is the perturbation curve over the
     sweep's range.
     """
     from flexarm.physics import resonance

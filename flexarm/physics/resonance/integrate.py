@@ -333,7 +333,7 @@ class _Settled(NamedTuple):
 
 def _settle_compiled(y, tau, T1, system, *, eps, bound1, escape_factor, window_periods,
                      samples_per_period, tol, min_windows, max_windows, rtol, atol, max_nfev):
-    """:func:`_settle` with the compiled driver (:func:`flexarm.physics.resonance._dop853.settle`)."""
+    """:func:`_settle` with the compiled driver (:func:`.resonance._dop853.settle`)."""
     from flexarm.physics.resonance import _dop853  # numba: only where a sweep runs
 
     O2, a3 = system[4], system[3]

@@ -103,12 +103,12 @@ DEFAULT_FIGURE_STUDIES = {
     "check": {"caption": "Direct integration of eqs. (31)-(32) against the perturbation "
                          "curve (Fig. 8 parameters)",
               "a0": 0.02, "mu2": 0.1, "sigma_up": _SWEEP_SIGMAS,
-              "sigma_down": _SWEEP_SIGMAS[::-1], "chunk_size": 5,
+              "sigma_down": _SWEEP_SIGMAS[::-1], "chunk_size": 25,
               "short_sigmas": [1.5, 2.3],
               "note": "up: start on the lower branch (initial_state(0.8, branch='lower')); "
-                      "down: start on the upper branch at 3.2; chunks continue from the "
-                      "previous chunk's final_state; ~5 s per sigma (full: ~2 min per "
-                      "direction)"},
+                      "down: start on the upper branch at 3.2; a chunk continues from the "
+                      "previous chunk's final_state; about 0.4 CPU-s per direction with "
+                      "the compiled driver (150 CPU-s for both with solve_ivp)"},
 }
 
 

@@ -295,7 +295,9 @@ properties:
         default: {}
         properties:
           enabled:
-            description: Run the check (about two minutes of solver jobs).
+            description: >-
+              Run the check (two jobs side by side, about 0.4 CPU-s of integration each
+              plus a few seconds of start-up).
             type: boolean
             default: true
           title:
@@ -312,10 +314,13 @@ properties:
               stop: {description: Last detuning., type: number, default: 3.2}
               num: {description: Number of detunings., type: integer, minimum: 2, maximum: 100000, default: 25}
           sigmas_per_job:
-            description: Detunings integrated by one job (a sweep continues from job to job).
+            description: >-
+              Detunings integrated by one job (a sweep continues from job to job through a
+              state file). The default keeps each direction of the default grid in one job;
+              smaller chunks only make a long sweep resumable.
             type: integer
             minimum: 1
-            default: 5
+            default: 100
 $defs:
   resonance_figure:
     type: object
