@@ -1,21 +1,35 @@
-"""Benchmark the workflow: cold run, no-op rerun, and a one-study edit.
+"""Benchmark the workflow: cold run, no-op rerun, and a one-study edit, with the cost per phase.
 
 Runs in temporary clones of this repository (committed state), with the snakemake of this
 interpreter's environment. Targets on the 2-core machine, for Tables 1-5 and the report
 (the config's studies only: no mode-shape or resonance figures): cold run <= 30 s, no-op
 <= 3 s; an edit of one study's grid reruns only that study's jobs and the report. Then the
-whole default workflow (every table and figure, and the ~2-minute numerical check of the
-resonance) is timed cold and as a no-op.
+whole default workflow (every table and figure, the numerical check of the resonance, the
+report) is timed cold (targets: <= 40 s wall, <= 60 CPU-s on 2 idle cores) and as a no-op
+(<= 2 s).
+
+Every run prints wall seconds and CPU seconds (user + system of snakemake and all its job
+processes: ``resource.getrusage(RUSAGE_CHILDREN)``). After a cold run, a table per phase
+(solve: the eigenvalue studies; figures: the figure datasets; integrate: the resonance
+check's sweeps; plot; render: snapshot, diff and report) and per rule, from the ``cost``
+line each job writes at the end of its log (:func:`flexarm.studies.workflow.logged`):
+jobs, CPU seconds before the job's work (interpreter, Snakemake's preamble, imports) and
+in it, and the phase's wall seconds (the time during which at least one of its jobs ran).
+Snakemake's own CPU is the rest.
 
     python benchmarks/bench_workflow.py [--keep] [--skip-full]
 """
 
 import argparse
+import json
+import os
+import resource
 import shutil
 import subprocess
 import sys
 import tempfile
 import time
+from collections import defaultdict
 from pathlib import Path
 
 import yaml
@@ -24,18 +38,94 @@ ROOT = Path(__file__).resolve().parent.parent
 SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
 
 
+#: Phase of each rule (the rule's log is logs/<rule>/... or logs/<rule>.log).
+PHASES = {
+    "solve": ("solve_chunk", "merge_study", "compare_study"),
+    "figures": ("mode_shapes", "static_deflection", "resonance_figure", "figure_data"),
+    "integrate": ("resonance_sweep", "resonance_check"),
+    "plot": ("plot_",),
+    "render": ("snapshot", "diff_reference", "report", "diff"),
+}
+
+
+def _cpu_children():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
 def run(wd, *args):
-    t0 = time.perf_counter()
+    """Run snakemake --cores 2 in ``wd``; returns (wall s, CPU s of it and its jobs, output)."""
+    t0, c0 = time.perf_counter(), _cpu_children()
     res = subprocess.run([SNAKEMAKE, "--cores", "2", *args], cwd=wd, capture_output=True,
-                         text=True)
-    dt = time.perf_counter() - t0
+                         text=True, check=False)
+    dt, cpu = time.perf_counter() - t0, _cpu_children() - c0
     if res.returncode != 0:
         sys.exit(f"snakemake {' '.join(args)} failed:\n{res.stderr[-3000:]}")
-    return dt, res.stdout + res.stderr
+    return dt, cpu, res.stdout + res.stderr
+
+
+def phase_of(rule):
+    for phase, rules in PHASES.items():
+        if any(rule == r or (r.endswith("_") and rule.startswith(r)) for r in rules):
+            return phase
+    return "other"
+
+
+def job_costs(wd):
+    """``[(rule, cost dict)]`` from the cost lines of the job logs under ``wd/logs``."""
+    out = []
+    for log in sorted((wd / "logs").rglob("*.log")):
+        rel = log.relative_to(wd / "logs")
+        rule = rel.parts[0].removesuffix(".log")
+        for line in log.read_text().splitlines():
+            if line.startswith("INFO cost {"):
+                out.append((rule, json.loads(line.split(" ", 2)[2])))
+    return out
+
+
+def _union(intervals):
+    total, end = 0.0, -float("inf")
+    for a, b in sorted(intervals):
+        if b > end:
+            total += b - max(a, end)
+            end = b
+    return total
+
+
+def print_costs(wd, wall, cpu):
+    """The per-phase and per-rule table of a cold run (from the jobs' cost lines)."""
+    costs = job_costs(wd)
+    rules = defaultdict(list)
+    for rule, c in costs:
+        rules[rule].append(c)
+    print(f"  {'phase / rule':24s} {'jobs':>4s} {'start-up':>9s} {'work':>8s} {'CPU-s':>7s}"
+          f" {'per job':>8s} {'wall s':>7s}")
+    phases = defaultdict(list)
+    for rule in rules:
+        phases[phase_of(rule)].append(rule)
+    jobs_cpu = 0.0
+    for phase in [*PHASES, "other"]:
+        if phase not in phases:
+            continue
+        cs = [c for r in phases[phase] for c in rules[r]]
+        spans = [(c["start"], c["end"]) for c in cs if c["start"] is not None]
+        st, wk = sum(c["startup_cpu"] for c in cs), sum(c["job_cpu"] for c in cs)
+        jobs_cpu += st + wk
+        print(f"  {phase:24s} {len(cs):4d} {st:9.1f} {wk:8.1f} {st + wk:7.1f} "
+              f"{(st + wk) / len(cs):8.2f} {_union(spans):7.1f}")
+        for rule in sorted(phases[phase]):
+            rc = rules[rule]
+            st, wk = sum(c["startup_cpu"] for c in rc), sum(c["job_cpu"] for c in rc)
+            print(f"    {rule:22s} {len(rc):4d} {st:9.1f} {wk:8.1f} {st + wk:7.1f} "
+                  f"{(st + wk) / len(rc):8.2f}")
+    n = len(costs)
+    print(f"  {'all jobs':24s} {n:4d} {'':9s} {'':8s} {jobs_cpu:7.1f} {jobs_cpu / max(n, 1):8.2f}"
+          f" {wall:7.1f}")
+    print(f"  snakemake itself (the rest of {cpu:.1f} CPU-s): {cpu - jobs_cpu:.1f} CPU-s")
 
 
 def planned(wd):
-    _, out = run(wd, "-n")
+    _, _, out = run(wd, "-n")
     jobs, rule = [], None
     for line in out.splitlines():
         if line.startswith(("rule ", "localrule ")):
@@ -45,6 +135,10 @@ def planned(wd):
         elif line.strip().startswith("wildcards:") and rule:
             jobs.append((rule, line.split(":", 1)[1].strip()))
     return jobs
+
+
+def _load():
+    return ", ".join(f"{x:.2f}" for x in os.getloadavg())
 
 
 def main():
@@ -59,19 +153,23 @@ def main():
     tables_only = {k: v for k, v in full.items() if k not in ("mode_shapes", "resonance")}
     tables_only["resonance"] = {"figures": {}, "check": {"enabled": False}}
     (wd / "config" / "config.yaml").write_text(yaml.safe_dump(tables_only, sort_keys=False))
-    cold, _ = run(wd)
-    noop, _ = run(wd)
+    print(f"load average (1, 5, 15 min) at the start: {_load()}")
+    cold, cold_cpu, _ = run(wd)
+    noop, noop_cpu, _ = run(wd)
     cfg_path = wd / "config" / "config.yaml"
     cfg = yaml.safe_load(cfg_path.read_text())
     cfg["studies"]["table1"]["values"].append(25)
     cfg_path.write_text(yaml.safe_dump(cfg, sort_keys=False))
     jobs = planned(wd)
-    edit, _ = run(wd)
+    edit, edit_cpu, _ = run(wd)
     studies = sorted({w.split(",")[0] for _, w in jobs if w.startswith("study=")})
     print("Tables 1-5 and the report (studies only):")
-    print(f"cold run:                         {cold:6.1f} s   (target <= 30 s)")
-    print(f"no-op rerun:                      {noop:6.1f} s   (target <= 3 s)")
-    print(f"after editing table1's grid:      {edit:6.1f} s   jobs rerun: {len(jobs)}")
+    print(f"cold run:                    {cold:6.1f} s wall {cold_cpu:6.1f} CPU-s  "
+          "(target <= 30 s)")
+    print(f"no-op rerun:                 {noop:6.1f} s wall {noop_cpu:6.1f} CPU-s  "
+          "(target <= 3 s)")
+    print(f"after editing table1's grid: {edit:6.1f} s wall {edit_cpu:6.1f} CPU-s  "
+          f"jobs rerun: {len(jobs)}")
     for rule, w in jobs:
         print(f"    {rule:14s} {w}")
     print(f"studies touched by the edit: {', '.join(studies)}  "
@@ -79,11 +177,15 @@ def main():
     if not args.skip_full:
         wd2 = tmp / "full"
         subprocess.run(["git", "clone", "-q", str(ROOT), str(wd2)], check=True)
-        full_cold, _ = run(wd2)
-        full_noop, _ = run(wd2)
+        full_cold, full_cpu, _ = run(wd2)
         print("The whole default workflow (Tables 1-5, Figs. 3-15, numerical check, report):")
-        print(f"cold run:                         {full_cold:6.1f} s")
-        print(f"no-op rerun:                      {full_noop:6.1f} s   (target <= 3 s)")
+        print(f"cold run:                    {full_cold:6.1f} s wall {full_cpu:6.1f} CPU-s  "
+              f"(targets <= 40 s, <= 60 CPU-s)")
+        print_costs(wd2, full_cold, full_cpu)
+        full_noop, noop_cpu, _ = run(wd2)
+        print(f"no-op rerun:                 {full_noop:6.1f} s wall {noop_cpu:6.1f} CPU-s  "
+              f"(target <= 2 s)")
+    print(f"load average (1, 5, 15 min) at the end: {_load()}")
     if args.keep:
         print(f"kept {tmp}")
     else:

@@ -4,13 +4,17 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
+import json
 import logging
+import os
+import resource
 import sys
+import time
 from pathlib import Path
 
 import flexarm
 
-__all__ = ["COMPUTING", "logged", "source_hash"]
+__all__ = ["COMPUTING", "job_cost", "logged", "source_hash"]
 
 #: The code that computes results: the two subpackages, and the package's ``__init__.py``
 #: (the version every dataset records).  A rule that writes results carries
@@ -23,8 +27,12 @@ def logged(path):
     """Send warnings, tracebacks and ``log(msg)`` lines of a script to ``path``.
 
     Yields a function ``log(msg)``; an exception is written to the log and re-raised (so
-    Snakemake marks the job failed and removes its outputs).
+    Snakemake marks the job failed and removes its outputs).  The last line is the job's
+    cost (:func:`job_cost`): ``cost {json}`` with the CPU and wall seconds of the process
+    before the ``with`` block (interpreter, Snakemake's preamble, the script's imports) and
+    inside it, read by ``benchmarks/bench_workflow.py``.
     """
+    t_enter, cpu_enter = time.time(), _cpu()
     with open(path, "w") as fh:
         logging.basicConfig(stream=fh, level=logging.INFO, format="%(levelname)s %(message)s",
                             force=True)
@@ -36,8 +44,41 @@ def logged(path):
             logger.exception("job failed")
             raise
         finally:
+            logger.info("cost %s", json.dumps(job_cost(t_enter, cpu_enter)))
             fh.flush()
             sys.stderr.flush()
+
+
+def _cpu():
+    r = resource.getrusage(resource.RUSAGE_SELF)
+    return r.ru_utime + r.ru_stime
+
+
+def _process_start():
+    """Wall-clock time (as :func:`time.time`) at which this process started, or None."""
+    try:
+        fields = Path("/proc/self/stat").read_text().rsplit(")", 1)[1].split()
+        started = int(fields[19]) / os.sysconf("SC_CLK_TCK")     # field 22: starttime
+        uptime = float(Path("/proc/uptime").read_text().split()[0])
+    except (OSError, ValueError, IndexError):
+        return None
+    return time.time() - (uptime - started)
+
+
+def job_cost(t_enter, cpu_enter):
+    """What this process has cost so far, split at (``t_enter``, ``cpu_enter``).
+
+    Returns ``{"startup_cpu", "startup_wall", "job_cpu", "job_wall", "start", "end"}``:
+    CPU seconds (user + system) and wall seconds before the split and after it, and the
+    wall-clock times (:func:`time.time`) of the process's start (None where /proc is
+    missing; the wall before the split then None too) and of now.
+    """
+    now, cpu = time.time(), _cpu()
+    start = _process_start()
+    return {"startup_cpu": round(cpu_enter, 3),
+            "startup_wall": None if start is None else round(t_enter - start, 3),
+            "job_cpu": round(cpu - cpu_enter, 3), "job_wall": round(now - t_enter, 3),
+            "start": None if start is None else round(start, 3), "end": round(now, 3)}
 
 
 def source_hash(subpackages=None, *, root=None):

@@ -21,7 +21,6 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.lines import Line2D
 
-from flexarm.physics.resonance import detuning_error
 from flexarm.view.plots import save_svg  # also sets the Agg backend, SVG hash salt, text as paths
 
 __all__ = ["VARY_LABELS", "plot_family", "plot_fig8", "plot_numerical_check"]
@@ -239,6 +238,9 @@ def _frequency_shift(curve_ds, sweeps):
     a = curve_ds.attrs
     if not all(k in a for k in ("Omega1", "alpha1", "a0", "epsilon")):
         return None
+    # imported here: the other plots need no physics (a plot job saves its imports)
+    from flexarm.physics.resonance.slowflow import detuning_error
+
     v = float(detuning_error(float(a["a0"]), {"Omega1": float(a["Omega1"]),
                                               "alpha1": float(a["alpha1"])},
                              epsilon=float(a["epsilon"])))
