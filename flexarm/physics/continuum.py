@@ -113,6 +113,8 @@ _SERIES_BELOW = 1.0
 _SERIES_DEGREE = 48
 _BLOCK = 4096   # points per block (bounded temporaries)
 _XATOL = 1e-13
+_ENGINE = ["compiled"]  # "compiled" (numba kernel) or "numpy" (the vectorised solver)
+_EVALS = [0]            # evaluations of the compiled kernel (for the benchmark)
 
 
 # --------------------------------------------------------------------------- series
@@ -616,10 +618,51 @@ def eigenvalues(
     am1, am2, aM, aL, ch, pj1, pj2 = (a.reshape(-1) for a in args)
     lower = dunkerley_sum(am1, am2, aM, aL, ch, j1=pj1, j2=pj2) ** -0.25 * (1.0 - 1e-9)
     out = np.empty((flat[0].shape[0], n_modes))
+    if _ENGINE[0] == "compiled":
+        _solve_compiled(am1, am2, aM, aL, ch, pj1, pj2, lower, out)
+        return out.reshape(shape + (n_modes,))
     for i0 in range(0, out.shape[0], _BLOCK):
         sl = slice(i0, i0 + _BLOCK)
         out[sl] = _chain_eigenvalues([a[sl] for a in flat], n_modes, lower[sl])
     return out.reshape(shape + (n_modes,))
+
+
+def _kernel_series():
+    """Rows F11, F12, F13, F14, F22, F24, d of ``_SPARSE`` as (p0, n, coefficients...)."""
+    names = ("F11", "F12", "F13", "F14", "F22", "F24", "d")
+    width = 2 + max(_SPARSE[n][1].size for n in names)
+    tab = np.zeros((len(names), width))
+    for r, name in enumerate(names):
+        p0, c = _SPARSE[name]
+        tab[r, 0], tab[r, 1] = p0, c.size
+        tab[r, 2:2 + c.size] = c
+    return tab
+
+
+_KERNEL_TAB = _kernel_series()
+_KERNEL_CST = np.array([_SERIES_BELOW, _XATOL, 4 * np.finfo(float).eps])
+
+
+def _solve_compiled(am1, am2, aM, aL, chi, j1, j2, lower, out):
+    """The roots of flat points into ``out`` by :mod:`flexarm.physics._continuum_kernel`."""
+    from flexarm.physics import _continuum_kernel  # numba: imported by the first solve only
+
+    n_modes = out.shape[1]
+    for i0 in range(0, out.shape[0], _BLOCK):
+        sl = slice(i0, i0 + _BLOCK)
+        k = chi[sl] / (aL[sl] * aL[sl] * aL[sl])
+        kl = k * aL[sl]
+        Q = np.stack([am1[sl], am2[sl], j1[sl], j2[sl], (aM[sl] / chi[sl]) ** 0.25 * aL[sl],
+                      k, kl, kl * aL[sl]], axis=1)
+        status = np.zeros(Q.shape[0], dtype=np.int64)
+        roots = np.empty((Q.shape[0], n_modes))
+        _EVALS[0] += int(_continuum_kernel.solve(Q, np.ascontiguousarray(lower[sl]), n_modes,
+                                                 _KERNEL_TAB, _KERNEL_CST, roots, status))
+        if status.any():
+            j = int(np.nonzero(status)[0][0])
+            raise RuntimeError(f"{_continuum_kernel.STATUS[int(status[j])]} at point "
+                               f"{i0 + j} (please report)")
+        out[sl] = roots
 
 
 # --------------------------------------------------------------------------- one link

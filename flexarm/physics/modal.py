@@ -151,6 +151,7 @@ _ZOOM_LEVELS = 16
 _MAX_ITER = 100
 _SERIES_BELOW = 0.5    # small-argument series below this argument
 _EVALS = [0]           # number of frequency-function evaluations (for the benchmark)
+_ENGINE = ["compiled"]  # "compiled" (numba kernel) or "numpy" (the vectorised solver)
 
 
 def validate_parameters(**params):
@@ -689,11 +690,54 @@ def eigenvalues(alpha_m1=1.0, alpha_m2=1.0, alpha_M=1.0, alpha_L=1.0, chi=1.0, *
     npts = int(np.prod(shape))
     roots = np.empty((npts, n_modes))
     flat = [np.broadcast_to(p[k], shape).reshape(-1) for k in PARAMETERS]
+    solve_block = _solve_block_compiled if _ENGINE[0] == "compiled" else _solve_block
     for i0 in range(0, npts, _BLOCK):
         block = [a[i0:i0 + _BLOCK] for a in flat]
         with np.errstate(over="ignore", under="ignore"):
-            roots[i0:i0 + _BLOCK] = _solve_block(block, model, n_modes)
+            roots[i0:i0 + _BLOCK] = solve_block(block, model, n_modes)
     return roots.reshape(shape + (n_modes,))
+
+
+def _kernel_constants():
+    """The solver's constants in the order of :func:`_modal_kernel.solve`'s ``cst``."""
+    return np.array([_H, _RHO, _XATOL, _XRTOL, _MAX_ITER, _ROOT_RTOL, _SERIES_BELOW,
+                     _ZOOM_LEVELS, _EXTRA, _REFINE, _MAX_REFINE], dtype=float)
+
+
+def _kernel_series():
+    """The series N1, N2 as rows (p0, d, coefficients...), zero-padded, for the kernel."""
+    rows = [_SERIES["N1"], _SERIES["N2"]]
+    width = 2 + max(c.size for _, _, c in rows)
+    tab = np.zeros((2, width))
+    for r, (p0, d, c) in enumerate(rows):
+        tab[r, 0], tab[r, 1] = p0, d
+        tab[r, 2:2 + c.size] = c
+    return tab
+
+
+def _solve_block_compiled(params, model, n_modes):
+    """:func:`_solve_block` by the compiled kernel (:mod:`flexarm.physics._modal_kernel`)."""
+    from flexarm.physics import _modal_kernel  # numba: imported by the first solve only
+
+    am1, am2, aM, aL, chi = (np.ascontiguousarray(a, dtype=float) for a in params)
+    co = _Coefficients(am1, am2, aM, aL, chi, model)
+    S = np.stack(_power_sums(am1, am2, aM, aL, chi, co.e3))
+    if not (np.all(np.isfinite(S)) and np.all(S > 0)):
+        raise RuntimeError("power sums of the roots are not positive: parameters outside "
+                           "the range the solver was built for (please report)")
+    beta_lo = S[2] ** (-1.0 / 12.0)
+    P = np.empty((am1.size, 8))
+    for j, name in enumerate(_KERNEL_GROUPS):
+        P[:, j] = getattr(co, name)
+    roots = np.empty((am1.size, n_modes))
+    status = np.zeros(am1.size, dtype=np.int64)
+    _EVALS[0] += int(_modal_kernel.solve(P, beta_lo, np.ascontiguousarray(S.T), n_modes,
+                                         _KERNEL_TAB, _KERNEL_CST, roots, status))
+    if status.any():
+        i = int(np.nonzero(status)[0][0])
+        raise RuntimeError(f"{_modal_kernel.STATUS[int(status[i])]} at point {i} of a block "
+                           "(please report)")
+    return roots
 
 
 def _solve_block(params, model, n_modes):
@@ -1004,3 +1048,8 @@ def mode_constants(beta_bar, alpha_m1=1.0, alpha_m2=1.0, alpha_M=1.0, alpha_L=1.
     v = _unscale(vp, bb, delta)
     with np.errstate(divide="ignore", invalid="ignore"):
         return v[..., 1:] / v[..., :1]
+
+
+_KERNEL_GROUPS = ("delta", "Sa", "two_mu2", "e3_aM", "mu_aM", "am2x2", "e1", "e1x2")
+_KERNEL_CST = _kernel_constants()
+_KERNEL_TAB = _kernel_series()
