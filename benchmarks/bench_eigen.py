@@ -10,11 +10,14 @@ of a shared machine hits them alike):
   computed its sines: ``np.sin, np.cos, np.sinh, np.cosh`` of the two arguments
   (beta_bar and delta beta_bar) for as many evaluations as the solver made (counted in the
   run), on arrays of 65,536 arguments drawn from the range the solver evaluates;
-* the solver, at batch sizes 10^2, 10^4, 10^5 (and 10^6 with --full).
+* the solver (the compiled kernel, ``flexarm/physics/_modal_kernel.py``), at batch sizes
+  10^2, 10^4, 10^5 (and 10^6 with --full).
 
-It prints us/point, evaluations/point, the ratio to the floor and to the baseline, the
-continuum model against the paper's model, and the peak RSS of a child process solving the
-largest batch.
+It prints the one-off cost of the compiled kernels in this process (numba import, cache
+load or compilation), us/point, evaluations/point, the ratio to the floor and to the
+baseline, the vectorised numpy solver it replaced (``_ENGINE = "numpy"``) at 10^4 points,
+the continuum model against the paper's model, and the peak RSS of a child process
+solving the largest batch.
 
     python benchmarks/bench_eigen.py [--full] [--model published] [--seed 0]
 """
@@ -106,6 +109,12 @@ def solve(P, model, n_modes=6):
     return t, r, modal._EVALS[0]
 
 
+def solve_continuum(P, n_modes=6):
+    continuum._EVALS[0] = 0
+    t, r = cpu(lambda: continuum.eigenvalues(**P, n_modes=n_modes))
+    return t, r, continuum._EVALS[0]
+
+
 def child_rss(n, model, seed):
     """Peak RSS (MB) of a fresh process solving n points (ru_maxrss of the child)."""
     code = (f"import sys; sys.path.insert(0, {os.path.dirname(__file__)!r}); "
@@ -124,13 +133,27 @@ def main():
     ap.add_argument("--model", choices=modal.MODELS, default="published")
     ap.add_argument("--baseline-points", type=int, default=200)
     args = ap.parse_args()
+    # the compiled kernels throughout (the solvers' "auto" would take numpy for small
+    # batches in a process that has not loaded them yet)
+    modal._ENGINE[0] = continuum._ENGINE[0] = "compiled"
     sizes = [100, 10_000, 100_000] + ([1_000_000] if args.full else [])
     print(f"machine: {os.cpu_count()} cores, load {os.getloadavg()[0]:.2f} (1 min) at start; "
           f"CPU seconds, best of 3; model {args.model}, 6 roots per point")
     Pall = points(max(sizes), args.seed)
     mu = (Pall["alpha_M"] / Pall["chi"]) ** 0.25
     delta = mu * Pall["alpha_L"]
-    modal.eigenvalues(**{k: v[:10] for k, v in Pall.items()}, model=args.model)   # warm-up
+    # Warm-up: the first call imports numba and loads the compiled kernels from numba's
+    # on-disk cache (or compiles them: the first run on a machine, or after an edit).
+    t0 = time.process_time()
+    import numba  # noqa: F401
+
+    t_numba = time.process_time() - t0
+    t_modal, _ = cpu(lambda: modal.eigenvalues(**{k: v[:10] for k, v in Pall.items()},
+                                               model=args.model))
+    t_cont, _ = cpu(lambda: continuum.eigenvalues(**{k: v[:10] for k, v in Pall.items()}))
+    print(f"one-off cost in this process (CPU-s): numba import {t_numba:.2f}, first call "
+          f"of the paper's model {t_modal:.2f}, of the continuum model {t_cont:.2f} "
+          f"(cache load; about 8 and 5 CPU-s when numba compiles them)")
 
     # Baseline on a subset, against the solver on the same subset.
     nb = args.baseline_points
@@ -157,16 +180,28 @@ def main():
         rows.append((n, t, f))
         print(f"{n:>9} {1e6 * t / n:>9.2f} {ev / n:>9.1f} {1e6 * f / n:>12.2f} "
               f"{t / f:>8.2f} {t_base / nb / (t / n):>23.0f}")
+    P = {k: v[:10_000] for k, v in Pall.items()}
+    modal._ENGINE[0] = "numpy"
+    t_np = cpu(lambda: modal.eigenvalues(**P, model=args.model))[0]
+    modal._ENGINE[0] = "compiled"
+    t_c = min(cpu(lambda: modal.eigenvalues(**P, model=args.model))[0] for _ in range(2))
+    print(f"numpy solver (_ENGINE 'numpy') at 10^4 points: {1e6 * t_np / 1e4:.2f} us/point, "
+          f"{t_np / t_c:.1f}x the compiled one")
     print(f"baseline (per point, step 0.01 + brentq): {1e3 * t_base / nb:.2f} ms/point on "
           f"{nb} points; max |difference| of the roots {diff:.1e}")
 
     # Continuum model against the paper's model, same points.
     n = 10_000
     P = {k: v[:n] for k, v in Pall.items()}
-    tp = min(cpu(lambda: modal.eigenvalues(**P, model=args.model))[0] for _ in range(3))
-    tc = min(cpu(lambda: continuum.eigenvalues(**P))[0] for _ in range(3))
-    print(f"\ncontinuum model at {n} points: {1e6 * tc / n:.2f} us/point, "
-          f"{tc / tp:.2f}x the paper's model ({1e6 * tp / n:.2f} us/point; target <= 3x)")
+    tp, tc = [], []
+    for _ in range(3):      # interleaved, so that the load hits both alike
+        tp.append(cpu(lambda: modal.eigenvalues(**P, model=args.model))[0])
+        t, _, ev_c = solve_continuum(P)
+        tc.append(t)
+    tp, tc = min(tp), min(tc)
+    print(f"\ncontinuum model at {n} points: {1e6 * tc / n:.2f} us/point "
+          f"({ev_c / n:.1f} evaluations/point), {tc / tp:.2f}x the paper's model "
+          f"({1e6 * tp / n:.2f} us/point; target <= 3x)")
 
     big = max(sizes)
     rss = child_rss(big, args.model, args.seed)

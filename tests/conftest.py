@@ -56,3 +56,16 @@ def _paper_config():
 def paper_config(_paper_config):
     """The paper's studies and figures (a fresh copy of the pinned config, as parsed)."""
     return copy.deepcopy(_paper_config)
+
+
+@pytest.fixture()
+def compiled_solvers():
+    """Make the compiled eigenvalue kernels answer every call (``_ENGINE = "auto"`` picks the
+    numpy solvers for small batches in a fresh process); tests/test_compiled_solvers.py
+    checks the two against each other."""
+    from flexarm.physics import continuum, modal
+
+    old = modal._ENGINE[0], continuum._ENGINE[0]
+    modal._ENGINE[0] = continuum._ENGINE[0] = "compiled"
+    yield
+    modal._ENGINE[0], continuum._ENGINE[0] = old

@@ -18,6 +18,10 @@ from scipy.optimize import brentq
 
 from flexarm.physics import continuum, eigen, fem
 
+# the compiled kernels (what a large batch or a warm process runs); the numpy solvers
+# are checked against them in tests/test_compiled_solvers.py
+pytestmark = pytest.mark.usefixtures("compiled_solvers")
+
 
 # --------------------------------------------------------------------------- references
 @pytest.mark.parametrize(

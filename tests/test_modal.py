@@ -6,6 +6,10 @@ from scipy.optimize import brentq
 
 from flexarm.physics import modal
 
+# the compiled kernels (what a large batch or a warm process runs); the numpy solvers
+# are checked against them in tests/test_compiled_solvers.py
+pytestmark = pytest.mark.usefixtures("compiled_solvers")
+
 # SPEC.md section 3, computed and checked against the printed tables (all parameters 1).
 REFERENCE_ALL_ONES = [0.740816, 1.410130, 3.481278, 4.556089, 6.596234, 7.650352]
 

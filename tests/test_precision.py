@@ -6,6 +6,16 @@ import pytest
 from flexarm.physics import modal
 from flexarm.physics.reference import mp_frequency_function, mp_polish_root
 
+
+@pytest.fixture(autouse=True, params=["numpy", "compiled"])
+def engine(request):
+    """Both solvers: the numpy one (small batches in a fresh process) and the compiled
+    kernel (large batches, warm processes)."""
+    old = modal._ENGINE[0]
+    modal._ENGINE[0] = request.param
+    yield request.param
+    modal._ENGINE[0] = old
+
 pytest.importorskip("mpmath")  # flexarm.physics.reference imports it when called
 
 

@@ -14,6 +14,10 @@ from hypothesis import strategies as st
 
 from flexarm.physics import continuum, eigen, modal
 
+# the compiled kernels (what a large batch or a warm process runs); the numpy solvers
+# are checked against them in tests/test_compiled_solvers.py
+pytestmark = pytest.mark.usefixtures("compiled_solvers")
+
 MODELS = modal.MODELS
 
 

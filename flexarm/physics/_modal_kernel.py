@@ -27,7 +27,9 @@ import warnings
 import numpy as np
 from numba import njit
 
-__all__ = ["STATUS", "solve"]
+from flexarm.physics import modal
+
+__all__ = ["STATUS", "solve", "taylor"]
 
 #: Meaning of the status per point returned by :func:`solve` (0: roots certified or
 #: refined as far as allowed; the others are errors).
@@ -378,3 +380,10 @@ def solve(P, beta_lo, Sp, n_modes, tab, cst, roots, status):
             refine /= refine_by
         status[i] = st
     return ev
+
+
+#: :func:`flexarm.physics.modal._taylor_coefficients` compiled (one fused loop instead of
+#: some 200 numpy operations: what a call on a small batch mostly cost).  Called from
+#: Python only, never from a kernel here: numba's cache of a caller does not notice an edit
+#: of a callee in another file, its own cache (beside modal.py) does.
+taylor = _jit(modal._taylor_coefficients)

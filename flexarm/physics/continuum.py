@@ -113,7 +113,11 @@ _SERIES_BELOW = 1.0
 _SERIES_DEGREE = 48
 _BLOCK = 4096   # points per block (bounded temporaries)
 _XATOL = 1e-13
-_ENGINE = ["compiled"]  # "compiled" (numba kernel) or "numpy" (the vectorised solver)
+# "auto", "compiled" or "numpy", as modal._ENGINE (the kernel pays its load back sooner:
+# the numpy solver costs 6x more per point than the compiled one)
+_ENGINE = ["auto"]
+_COMPILED_FROM = 10_000
+_KERNEL_LOADED = [False]
 _EVALS = [0]            # evaluations of the compiled kernel (for the benchmark)
 
 
@@ -618,7 +622,7 @@ def eigenvalues(
     am1, am2, aM, aL, ch, pj1, pj2 = (a.reshape(-1) for a in args)
     lower = dunkerley_sum(am1, am2, aM, aL, ch, j1=pj1, j2=pj2) ** -0.25 * (1.0 - 1e-9)
     out = np.empty((flat[0].shape[0], n_modes))
-    if _ENGINE[0] == "compiled":
+    if modal._compiled(out.shape[0], _KERNEL_LOADED, _ENGINE[0], _COMPILED_FROM):
         _solve_compiled(am1, am2, aM, aL, ch, pj1, pj2, lower, out)
         return out.reshape(shape + (n_modes,))
     for i0 in range(0, out.shape[0], _BLOCK):
@@ -663,6 +667,7 @@ def _solve_compiled(am1, am2, aM, aL, chi, j1, j2, lower, out):
             raise RuntimeError(f"{_continuum_kernel.STATUS[int(status[j])]} at point "
                                f"{i0 + j} (please report)")
         out[sl] = roots
+    _KERNEL_LOADED[0] = True
 
 
 # --------------------------------------------------------------------------- one link

@@ -151,7 +151,14 @@ _ZOOM_LEVELS = 16
 _MAX_ITER = 100
 _SERIES_BELOW = 0.5    # small-argument series below this argument
 _EVALS = [0]           # number of frequency-function evaluations (for the benchmark)
-_ENGINE = ["compiled"]  # "compiled" (numba kernel) or "numpy" (the vectorised solver)
+# Which solver runs: "compiled" (the numba kernel, flexarm/physics/_modal_kernel.py),
+# "numpy" (the vectorised solver below) or "auto": compiled for a call of at least
+# _COMPILED_FROM points or once the kernel is loaded in this process, else numpy.  Loading
+# the kernel costs a process about 1 CPU-s (numba's import and its cache), which a batch
+# pays back from about 10^5 points; a workflow job of a few hundred points does not.
+_ENGINE = ["auto"]
+_COMPILED_FROM = 50_000
+_KERNEL_LOADED = [False]
 
 
 def validate_parameters(**params):
@@ -634,8 +641,10 @@ def power_sums(alpha_m1=1.0, alpha_m2=1.0, alpha_M=1.0, alpha_L=1.0, chi=1.0, *,
     return np.stack(_power_sums(am1, am2, aM, aL, ch, e3), axis=-1)
 
 
-def _power_sums(am1, am2, aM, aL, chi, e3):
-    P1, P2, P3 = _taylor_coefficients(am1, am2, aM, aL, chi, e3)
+def _power_sums(am1, am2, aM, aL, chi, e3, taylor=_taylor_coefficients):
+    """S_1, S_2, S_3 (:func:`power_sums`); ``taylor`` evaluates :func:`_taylor_coefficients`
+    (the compiled solver passes numba's compilation of it: the same expressions)."""
+    P1, P2, P3 = taylor(am1, am2, aM, aL, chi, e3)
     # P(lambda) / P0 = 1 - s1 lambda + s2 lambda^2 - s3 lambda^3 + ...  (P0 = -16), with
     # s_k the elementary symmetric functions of 1/lambda_n; Newton's identities.
     s1, s2, s3 = P1 / 16.0, -P2 / 16.0, P3 / 16.0
@@ -690,12 +699,23 @@ def eigenvalues(alpha_m1=1.0, alpha_m2=1.0, alpha_M=1.0, alpha_L=1.0, chi=1.0, *
     npts = int(np.prod(shape))
     roots = np.empty((npts, n_modes))
     flat = [np.broadcast_to(p[k], shape).reshape(-1) for k in PARAMETERS]
-    solve_block = _solve_block_compiled if _ENGINE[0] == "compiled" else _solve_block
+    solve_block = _solve_block_compiled if _compiled(npts, _KERNEL_LOADED) else _solve_block
     for i0 in range(0, npts, _BLOCK):
         block = [a[i0:i0 + _BLOCK] for a in flat]
         with np.errstate(over="ignore", under="ignore"):
             roots[i0:i0 + _BLOCK] = solve_block(block, model, n_modes)
     return roots.reshape(shape + (n_modes,))
+
+
+def _compiled(npts, loaded, engine=None, threshold=None):
+    """Whether a call of ``npts`` points runs the compiled kernel (``_ENGINE``)."""
+    engine = _ENGINE[0] if engine is None else engine
+    threshold = _COMPILED_FROM if threshold is None else threshold
+    if engine == "auto":
+        return npts >= threshold or loaded[0]
+    if engine not in ("compiled", "numpy"):
+        raise ValueError(f"engine must be auto, compiled or numpy; got {engine!r}")
+    return engine == "compiled"
 
 
 def _kernel_constants():
@@ -721,7 +741,7 @@ def _solve_block_compiled(params, model, n_modes):
 
     am1, am2, aM, aL, chi = (np.ascontiguousarray(a, dtype=float) for a in params)
     co = _Coefficients(am1, am2, aM, aL, chi, model)
-    S = np.stack(_power_sums(am1, am2, aM, aL, chi, co.e3))
+    S = np.stack(_power_sums(am1, am2, aM, aL, chi, co.e3, taylor=_modal_kernel.taylor))
     if not (np.all(np.isfinite(S)) and np.all(S > 0)):
         raise RuntimeError("power sums of the roots are not positive: parameters outside "
                            "the range the solver was built for (please report)")
@@ -733,6 +753,7 @@ def _solve_block_compiled(params, model, n_modes):
     status = np.zeros(am1.size, dtype=np.int64)
     _EVALS[0] += int(_modal_kernel.solve(P, beta_lo, np.ascontiguousarray(S.T), n_modes,
                                          _KERNEL_TAB, _KERNEL_CST, roots, status))
+    _KERNEL_LOADED[0] = True
     if status.any():
         i = int(np.nonzero(status)[0][0])
         raise RuntimeError(f"{_modal_kernel.STATUS[int(status[i])]} at point {i} of a block "
