@@ -50,16 +50,16 @@ def _horner4(tab, row, x):
 
 
 @_jit
-def _member(lam, tab, below, out):
-    """F11, F12, F13, F14, F22, F24, clamped of one member at lam into ``out[0:7]``."""
+def _member(lam, tab, below):
+    """F11, F12, F13, F14, F22, F24 and clamped of one member at lam."""
     if lam < below:
         d = _horner4(tab, 6, lam)
         inv_d = 1.0 / d
-        for r in range(6):
-            out[r] = _horner4(tab, r, lam) * inv_d
         l4 = (lam * lam) * (lam * lam)
-        out[6] = d * (1.0 + l4) / math.cosh(lam)
-        return
+        return (_horner4(tab, 0, lam) * inv_d, _horner4(tab, 1, lam) * inv_d,
+                _horner4(tab, 2, lam) * inv_d, _horner4(tab, 3, lam) * inv_d,
+                _horner4(tab, 4, lam) * inv_d, _horner4(tab, 5, lam) * inv_d,
+                d * (1.0 + l4) / math.cosh(lam))
     s, c = math.sin(lam), math.cos(lam)
     em = math.exp(-lam)
     em2 = em * em
@@ -69,13 +69,10 @@ def _member(lam, tab, below, out):
     dl = sech - c
     idl = 1.0 / dl
     l2 = lam * lam
-    out[0] = l2 * lam * (s + c * th) * idl
-    out[1] = l2 * s * th * idl
-    out[2] = -(l2 * lam) * (s * sech + th) * idl
-    out[3] = l2 * (1.0 - c * sech) * idl
-    out[4] = lam * (s - c * th) * idl
-    out[5] = lam * (th - s * sech) * idl
-    out[6] = dl * (1.0 + 1.0 / (l2 * l2))
+    return (l2 * lam * (s + c * th) * idl, l2 * s * th * idl,
+            -(l2 * lam) * (s * sech + th) * idl, l2 * (1.0 - c * sech) * idl,
+            lam * (s - c * th) * idl, lam * (th - s * sech) * idl,
+            dl * (1.0 + 1.0 / (l2 * l2)))
 
 
 @_jit
@@ -87,51 +84,69 @@ def _j0(lam, clamped):
 
 
 @_jit
-def _evaluate(b, q, tab, below, F1, F2, A):
-    """(count, f) at b for the point ``q`` = (am1, am2, j1, j2, delta, k, kl, kll)."""
+def _evaluate(b, q, tab, below, F1, F2, A, lu):
+    """(count, f) at b for the point ``q`` = (am1, am2, j1, j2, delta, k, kl, kll).
+
+    Without ``lu``: ``det K`` as the product of the pivots of the count's elimination
+    (its sign is exact with the count; for the ends of the isolating brackets).  With
+    ``lu`` (the polish): ``det K`` by elimination with partial pivoting, and no count (0).
+    """
     am1, am2, j1, j2, delta, k, kl, kll = q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]
     l1, l2 = b, delta * b
-    _member(l1, tab, below, F1)
-    _member(l2, tab, below, F2)
+    g11, g12, _, _, g22, _, cl1 = _member(l1, tab, below)
+    h11, h12, h13, h14, h22, h24, cl2 = _member(l2, tab, below)
     w2 = (b * b) * (b * b)
-    a, bb, cc, dd, ee, gg = (k * F2[0], kl * F2[1], k * F2[2], kl * F2[3], kll * F2[4],
-                             kll * F2[5])
-    k11 = F1[0] + a - am1 * w2
-    k12 = -F1[1] + bb
+    a, bb, cc, dd, ee, gg = k * h11, kl * h12, k * h13, kl * h14, kll * h22, kll * h24
+    k11 = g11 + a - am1 * w2
+    k12 = -g12 + bb
     k13, k14 = cc, dd
-    k22 = F1[4] + ee - j1 * w2
+    k22 = g22 + ee - j1 * w2
     k23, k24 = -dd, gg
     k33 = a - am2 * w2
     k34 = -bb
     k44 = ee - j2 * w2
+    f_mem = cl1 * cl2
+    if lu:
+        return 0, _lu_det(k11, k12, k13, k14, k22, k23, k24, k33, k34, k44, A) * f_mem
     # sign count: symmetric elimination without interchanges (continuum.sign_count)
     tiny = 2.2250738585072014e-308
+    prod = 1.0
     neg = 0
     p = k11
     neg += p < 0
+    prod *= p
     if p == 0:
         p = tiny
-    a22 = k22 - k12 * k12 / p
-    a23 = k23 - k12 * k13 / p
-    a24 = k24 - k12 * k14 / p
-    a33 = k33 - k13 * k13 / p
-    a34 = k34 - k13 * k14 / p
-    a44 = k44 - k14 * k14 / p
+    r = 1.0 / p
+    a22 = k22 - k12 * (k12 * r)
+    a23 = k23 - k12 * (k13 * r)
+    a24 = k24 - k12 * (k14 * r)
+    a33 = k33 - k13 * (k13 * r)
+    a34 = k34 - k13 * (k14 * r)
+    a44 = k44 - k14 * (k14 * r)
     p = a22
     neg += p < 0
+    prod *= p
     if p == 0:
         p = tiny
-    b33 = a33 - a23 * a23 / p
-    b34 = a34 - a23 * a24 / p
-    b44 = a44 - a24 * a24 / p
+    r = 1.0 / p
+    b33 = a33 - a23 * (a23 * r)
+    b34 = a34 - a23 * (a24 * r)
+    b44 = a44 - a24 * (a24 * r)
     p = b33
     neg += p < 0
+    prod *= p
     if p == 0:
         p = tiny
     c44 = b44 - b34 * b34 / p
     neg += c44 < 0
-    count = _j0(l1, F1[6]) + _j0(l2, F2[6]) + neg
-    # det K by Gaussian elimination with partial pivoting (numpy.linalg.det's LU)
+    count = _j0(l1, cl1) + _j0(l2, cl2) + neg
+    return count, prod * c44 * f_mem
+
+
+@_jit
+def _lu_det(k11, k12, k13, k14, k22, k23, k24, k33, k34, k44, A):
+    """det of the symmetric 4x4 by Gaussian elimination with partial pivoting (as numpy's)."""
     A[0, 0], A[0, 1], A[0, 2], A[0, 3] = k11, k12, k13, k14
     A[1, 0], A[1, 1], A[1, 2], A[1, 3] = k12, k22, k23, k24
     A[2, 0], A[2, 1], A[2, 2], A[2, 3] = k13, k23, k33, k34
@@ -153,7 +168,7 @@ def _evaluate(b, q, tab, below, F1, F2, A):
                 m = A[r, col] / d
                 for j in range(col + 1, 4):
                     A[r, j] -= m * A[col, j]
-    return count, det * F1[6] * F2[6]
+    return det
 
 
 @_jit
@@ -179,7 +194,7 @@ def solve(Q, lower, n_modes, tab, cst, roots, status):
         q = Q[i]
         st = 0
         lo = lower[i]
-        n_lo, f_lo = _evaluate(lo, q, tab, below, F1, F2, A)
+        n_lo, f_lo = _evaluate(lo, q, tab, below, F1, F2, A, False)
         ev += 1
         if n_lo != 0:
             status[i] = 1
@@ -196,7 +211,7 @@ def solve(Q, lower, n_modes, tab, cst, roots, status):
                 step = min(spacing, lo) if kk == 1 else spacing
                 for _ in range(80):
                     x = lo + step
-                    n, fx = _evaluate(x, q, tab, below, F1, F2, A)
+                    n, fx = _evaluate(x, q, tab, below, F1, F2, A, False)
                     ev += 1
                     for j in range(kk, min(n, n_modes) + 1):
                         if x < up_x[j]:
@@ -214,7 +229,7 @@ def solve(Q, lower, n_modes, tab, cst, roots, status):
                 if n_hi == kk or hi - lo <= 4 * 2.220446049250313e-16 * hi:
                     break
                 mid = 0.5 * (lo + hi)
-                n, fm = _evaluate(mid, q, tab, below, F1, F2, A)
+                n, fm = _evaluate(mid, q, tab, below, F1, F2, A, False)
                 ev += 1
                 if n >= kk:
                     for j in range(kk, min(n, n_modes) + 1):
@@ -241,7 +256,7 @@ def solve(Q, lower, n_modes, tab, cst, roots, status):
                     continue
                 for _ in range(80):
                     mid = 0.5 * (lo + hi)
-                    n, fm = _evaluate(mid, q, tab, below, F1, F2, A)
+                    n, fm = _evaluate(mid, q, tab, below, F1, F2, A, False)
                     ev += 1
                     if n >= kk:
                         hi, f_hi = mid, fm
@@ -259,7 +274,7 @@ def solve(Q, lower, n_modes, tab, cst, roots, status):
             lo_new, f_lo_new = hi, f_hi     # the final bracket's upper end (counted kk)
             for _ in range(200):
                 xt = a + t * (b - a)
-                n, ft = _evaluate(xt, q, tab, below, F1, F2, A)
+                n, ft = _evaluate(xt, q, tab, below, F1, F2, A, True)
                 ev += 1
                 if _neg(ft) == _neg(fa):
                     c, fc = a, fa
