@@ -104,6 +104,7 @@ def test_kernel_errors_are_raised_not_returned():
 _PROBE = """
 import hashlib, numpy as np
 from flexarm.physics import continuum, modal
+modal._ENGINE[0] = continuum._ENGINE[0] = "compiled"
 rng = np.random.default_rng(3)
 n = 500
 P = dict(alpha_m1=rng.uniform(0, 20, n), alpha_m2=rng.uniform(0, 20, n),
@@ -116,7 +117,7 @@ print(hashlib.sha256(r.tobytes()).hexdigest())
 
 
 @pytest.mark.slow
-def test_results_are_bit_stable_compiled_and_from_the_cache(tmp_path):
+def test_results_are_bit_stable_compiled_and_from_the_cache(tmp_path, compiled_solvers):
     env = {k: v for k, v in os.environ.items() if not k.startswith("NUMBA_")}
     env["NUMBA_CACHE_DIR"] = str(tmp_path / "cache")
 
@@ -136,3 +137,20 @@ def test_results_are_bit_stable_compiled_and_from_the_cache(tmp_path):
     here = np.concatenate([modal.eigenvalues(**P, n_modes=10).ravel(),
                            continuum.eigenvalues(**P, n_modes=10).ravel()])
     assert compiled == cached == hashlib.sha256(here.tobytes()).hexdigest()
+
+
+def test_auto_leaves_a_small_call_on_numpy_and_a_large_one_on_the_kernel():
+    # a workflow job of a few hundred points must not pay numba's import and cache load
+    code = ("import sys; from flexarm.physics import continuum, modal; "
+            "modal.eigenvalues(alpha_m2=[0.0, 1.0, 20.0]); continuum.eigenvalues(alpha_m2=[1.0]); "
+            "print('numba' in sys.modules, modal._KERNEL_LOADED[0], continuum._KERNEL_LOADED[0])")
+    env = {k: v for k, v in os.environ.items() if not k.startswith("NUMBA_")}
+    out = subprocess.run([sys.executable, "-c", code], env=env, check=True, capture_output=True,
+                         text=True).stdout.split()
+    assert out == ["False", "False", "False"], out
+    assert modal._compiled(modal._COMPILED_FROM, [False], "auto")
+    assert not modal._compiled(modal._COMPILED_FROM - 1, [False], "auto")
+    assert modal._compiled(1, [True], "auto")
+    assert not modal._compiled(10**6, [True], "numpy")
+    with pytest.raises(ValueError, match="engine"):
+        modal._compiled(1, [False], "fast")
