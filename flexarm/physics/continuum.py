@@ -53,6 +53,12 @@ whose factor is positive except at the members' clamped-clamped frequencies, whe
 cancels the simple poles of ``det K``.  Small ``lambda`` (< 1) uses exact Taylor series
 (no cancellation), larger ``lambda`` the forms divided by ``cosh``.
 
+The roots are found by the compiled kernel (:mod:`flexarm.physics._continuum_kernel`,
+numba: one evaluation gives both the count and the frequency function; the roots are
+isolated in order and polished by Chandrupatla's method) for a call of at least
+``_COMPILED_FROM`` points or once it is loaded in the process, else by the vectorised
+numpy code below (``_ENGINE``, as in :mod:`flexarm.physics.modal`).
+
 References
 ----------
 W. H. Wittrick and F. W. Williams, "A general algorithm for computing natural

@@ -85,6 +85,14 @@ bisection when a step would leave the bracket) to ``1e-13 min(1, beta_bar) + 4 e
 beta_bar``, started by inverse quadratic interpolation through three scan points.  Points
 are solved in blocks of ``_BLOCK``, so the temporaries do not grow with the batch.
 
+Two implementations of this method: the compiled kernel
+(:mod:`flexarm.physics._modal_kernel`, numba; point by point, no temporaries: each point
+scans to exactly the roots it needs) and the vectorised numpy solver below (all points
+of a block together).  ``_ENGINE = "auto"`` runs the kernel for a call of at least
+``_COMPILED_FROM`` points or once it is loaded in the process (loading it costs about
+1 CPU-s: numba's import and its on-disk cache), the numpy solver otherwise; the two agree
+to 2e-12 (``tests/test_compiled_solvers.py``).
+
 Every loop is bounded: the scan by ``_scan_cap`` (far above the n-th root, an error if
 reached), the zoom by ``_ZOOM_LEVELS``, the polish by ``_MAX_ITER`` (an error if reached),
 the refinement by ``_MAX_REFINE``.
