@@ -16,7 +16,7 @@ Chandrupatla's method on the frequency function polishes it to
 can be missed, however close.
 
 No ``fastmath``, no threads: reproducible bit for bit.  Cached on disk like
-:mod:`flexarm.physics._modal_kernel` (whose ``_jit`` this module uses).
+:mod:`flexarm.physics._modal_kernel` (:mod:`flexarm.physics._compiled`).
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ import math
 
 import numpy as np
 
-from flexarm.physics._modal_kernel import _jit
+from flexarm.physics._compiled import jit as _jit
 
 __all__ = ["STATUS", "solve"]
 

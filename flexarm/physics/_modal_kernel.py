@@ -12,22 +12,19 @@ exact values (recomputed every ``_ANCHOR`` steps).  The frequency function and i
 derivative are the formulas of :func:`flexarm.physics.modal._reduced_det`, term for term.
 
 No ``fastmath``, no threads: results are reproducible bit for bit, run to run.  numba is
-imported here only (by the first call of ``modal.eigenvalues``), so that a process that
-solves nothing does not pay for it.  The compiled code is cached on disk (numba's cache:
-``__pycache__`` beside this file, or, when that is not writable, the user's cache
-directory, or ``$NUMBA_CACHE_DIR`` when set); with no writable location at all it is
-compiled in every process instead of failing.
+imported here only (by the first compiled solve), so that a process that solves nothing,
+or only a few points (``modal._ENGINE``), does not pay for it.  The compiled code is
+cached on disk (:mod:`flexarm.physics._compiled`).
 """
 
 from __future__ import annotations
 
 import math
-import warnings
 
 import numpy as np
-from numba import njit
 
 from flexarm.physics import modal
+from flexarm.physics._compiled import jit as _jit
 
 __all__ = ["STATUS", "solve", "taylor"]
 
@@ -43,18 +40,6 @@ STATUS = {
 
 _ANCHOR = 32       # rotation steps between exact sin, cos, exp
 _CAP_EXTRA = 40    # bracket slots beyond n_modes + extra (a zoom adds at most 16)
-
-
-def _jit(fn):
-    """``njit`` with numba's on-disk cache, or without it when no location is writable."""
-    opts = {"error_model": "numpy", "nogil": True}
-    try:
-        return njit(cache=True, **opts)(fn)
-    except RuntimeError as exc:  # numba: "cannot cache function ...: no locator available"
-        warnings.warn(f"flexarm: numba cannot cache the compiled eigenvalue kernel ({exc}); "
-                      "it is compiled in every process. Set NUMBA_CACHE_DIR to a writable "
-                      "directory to cache it.", RuntimeWarning, stacklevel=2)
-        return njit(**opts)(fn)
 
 
 @_jit
