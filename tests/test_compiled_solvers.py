@@ -121,14 +121,19 @@ def test_results_are_bit_stable_compiled_and_from_the_cache(tmp_path, compiled_s
     env = {k: v for k, v in os.environ.items() if not k.startswith("NUMBA_")}
     env["NUMBA_CACHE_DIR"] = str(tmp_path / "cache")
 
-    def run():
-        out = subprocess.run([sys.executable, "-c", _PROBE], env=env, check=True,
-                             capture_output=True, text=True)
-        return out.stdout.strip()
+    def run(**extra):
+        out = subprocess.run([sys.executable, "-W", "always", "-c", _PROBE],
+                             env={**env, **extra}, check=True, capture_output=True, text=True)
+        return out.stdout.strip(), out.stderr
 
-    compiled = run()                       # compiles and writes the cache
+    compiled, _ = run()                    # compiles and writes the cache
     assert any((tmp_path / "cache").rglob("*.nbi")), "numba wrote no cache"
-    cached = run()                         # loads it
+    cached, _ = run()                      # loads it
+    # no writable cache location at all (only a user-provided one allowed, none given):
+    # compiled in the process, one warning saying what to do, the same bits
+    nocache, err = run(NUMBA_CACHE_DIR="", NUMBA_CACHE_LOCATOR_CLASSES="UserProvidedCacheLocator")
+    assert err.count("numba cannot cache the compiled eigenvalue kernels") == 1, err
+    assert "NUMBA_CACHE_DIR" in err
     rng = np.random.default_rng(3)
     n = 500
     P = dict(alpha_m1=rng.uniform(0, 20, n), alpha_m2=rng.uniform(0, 20, n),
@@ -136,7 +141,7 @@ def test_results_are_bit_stable_compiled_and_from_the_cache(tmp_path, compiled_s
              chi=rng.uniform(0.25, 4, n))
     here = np.concatenate([modal.eigenvalues(**P, n_modes=10).ravel(),
                            continuum.eigenvalues(**P, n_modes=10).ravel()])
-    assert compiled == cached == hashlib.sha256(here.tobytes()).hexdigest()
+    assert compiled == cached == nocache == hashlib.sha256(here.tobytes()).hexdigest()
 
 
 def test_auto_leaves_a_small_call_on_numpy_and_a_large_one_on_the_kernel():

@@ -16,13 +16,20 @@ from numba import njit
 __all__ = ["jit"]
 
 
+_CACHE = {"on": True}
+
+
 def jit(fn):
-    """``njit`` with numba's on-disk cache, or without it when no location is writable."""
+    """``njit`` with numba's on-disk cache, or without it when no location is writable
+    (one warning per process, not one per function)."""
     opts = {"error_model": "numpy", "nogil": True}
-    try:
-        return njit(cache=True, **opts)(fn)
-    except RuntimeError as exc:  # numba: "cannot cache function ...: no locator available"
-        warnings.warn(f"flexarm: numba cannot cache the compiled eigenvalue kernels ({exc}); "
-                      "they are compiled in every process. Set NUMBA_CACHE_DIR to a writable "
-                      "directory to cache them.", RuntimeWarning, stacklevel=2)
-        return njit(**opts)(fn)
+    if _CACHE["on"]:
+        try:
+            return njit(cache=True, **opts)(fn)
+        except RuntimeError as exc:  # numba: "cannot cache function ...: no locator available"
+            _CACHE["on"] = False
+            warnings.warn(f"flexarm: numba cannot cache the compiled eigenvalue kernels ({exc}); "
+                          "they are compiled in every process (about 13 CPU-s). Set "
+                          "NUMBA_CACHE_DIR to a writable directory to cache them.",
+                          RuntimeWarning, stacklevel=2)
+    return njit(**opts)(fn)
