@@ -41,6 +41,9 @@ def test_cost_line_written_when_the_job_fails(tmp_path):
 def test_job_cost_measures_from_the_split():
     t0 = time.time()
     cost = job_cost(t0, 0.0)
-    assert cost["job_cpu"] > 0 and cost["end"] >= t0
+    assert cost["job_cpu"] > 0 and cost["end"] >= t0 - 0.001     # rounded to ms
     if cost["start"] is not None:           # /proc present: the process started before now
-        assert cost["start"] <= t0 and cost["startup_wall"] >= 0
+        # (the start is read from /proc in clock ticks against the boot clock, which may
+        # drift from time.time() by a fraction of a second)
+        assert cost["start"] <= t0 + 1.0, cost
+        assert cost["startup_wall"] >= -1.0, cost

@@ -35,8 +35,8 @@ __all__ = [
     "trends_context",
 ]
 
-SCIENTIFIC_PACKAGES = ("numpy", "scipy", "numba", "llvmlite", "xarray", "pandas", "netCDF4", "cftime",
-                       "matplotlib", "jinja2", "PyYAML", "snakemake")
+SCIENTIFIC_PACKAGES = ("numpy", "scipy", "numba", "llvmlite", "xarray", "pandas", "netCDF4",
+                       "cftime", "matplotlib", "jinja2", "PyYAML", "snakemake")
 
 def symbol(name):
     """HTML of a parameter or coefficient name (:data:`flexarm.view.mathtext.TEX`)."""
