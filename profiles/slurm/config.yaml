@@ -1,0 +1,56 @@
+# Run the workflow on a SLURM cluster, from a login node with a shared file system:
+#
+#   export SBATCH_ACCOUNT=<your account> SBATCH_PARTITION=<a partition>   # if your site needs them
+#   snakemake --profile profiles/slurm
+#
+# Needs snakemake-executor-plugin-slurm (pip install -c requirements.lock -e '.[slurm]').
+# Tested with plugin 2.8.0 on SLURM 22.05.8 (tests/test_slurm.py; README "Running on a SLURM
+# cluster"). profiles/default/config.yaml is read as well and wins on a key both files set;
+# both set `cores: 2`, so `snakemake --workflow-profile profiles/slurm` (this file alone)
+# behaves the same. Every key can be overridden on the command line.
+__use_yte__: true
+__definitions__:
+  - import os
+
+executor: slurm
+# At most this many SLURM jobs queued or running at once.
+jobs: 50
+# The width of one group job: SLURM gets this many CPUs per submission (--cpus-per-task) and
+# the jobs of a group beyond it run one after another inside the allocation.
+cores: 2
+# Seconds to wait for a job's output to appear on the submit host (shared file system).
+latency-wait: 60
+rerun-incomplete: true
+
+# Every computing rule declares threads, mem_mb and runtime (measured; see README); local
+# rules (plots, snapshot, report) run on the submit host. These values are for a rule that
+# declares none. Account and partition come from SLURM's own variables SBATCH_ACCOUNT and
+# SBATCH_PARTITION when they are set (sbatch reads the same ones); unset, the plugin guesses
+# the account and uses the cluster's default partition. To fix them for good, write them
+# here instead (slurm_account: ..., slurm_partition: ...).
+default-resources:
+  mem_mb: 1000
+  runtime: 10
+  ?if os.environ.get("SBATCH_ACCOUNT"):
+    slurm_account: ?os.environ["SBATCH_ACCOUNT"]
+  ?if os.environ.get("SBATCH_PARTITION"):
+    slurm_partition: ?os.environ["SBATCH_PARTITION"]
+
+# Per-rule changes for a site whose nodes differ from the measured ones (the rules' own
+# values are in workflow/rules/*.smk, with the measurements), e.g.
+#   set-resources:
+#     resonance_sweep: {runtime: 10}
+#     solve_chunk: {mem_mb: 2000}
+
+# Short jobs travel together, so a run pays a few queue waits, not one per second of work.
+# A group job holds this many connected pieces of the job graph (group-components):
+#   solve    solver chunks (results/chunks/): 50 per submission, ~2 CPU-minutes
+#   study    a study's merge + comparison with the print: 10 studies per submission
+#   figures  figure datasets (Figs. 3-15): 20 per submission
+#   sweep    the numerical check's sweep chain up and down and the check: one piece
+# The paper's config becomes four SLURM jobs this way (72 jobs without groups).
+group-components:
+  solve: 50
+  study: 10
+  figures: 20
+  sweep: 1
