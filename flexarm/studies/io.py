@@ -7,8 +7,6 @@ beside the target, then renamed, so an interrupted job never leaves a half-writt
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -16,6 +14,7 @@ import xarray as xr
 
 import flexarm
 from flexarm.physics import eigen, modal
+from flexarm.regression.files import replacing
 from flexarm.studies.recovery import damage
 
 __all__ = ["PARAMETER_LONG_NAMES", "DamagedFileError", "eigen_dataset", "merge_chunks",
@@ -38,18 +37,9 @@ _CONSTANTS = {
 
 
 def write_netcdf(ds, path):
-    """Write ``ds`` to ``path`` atomically (temporary file in the same folder, then rename)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    try:
+    """Write ``ds`` to ``path`` atomically (:func:`flexarm.regression.files.replacing`)."""
+    with replacing(path) as tmp:
         ds.to_netcdf(tmp, engine="netcdf4")
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def eigen_dataset(grid, *, model, n_modes, start=0, study="", varies=()):

@@ -9,9 +9,11 @@ convention: :mod:`flexarm.physics.resonance`.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
+import tempfile
 from pathlib import Path
 from typing import NamedTuple
 
@@ -44,6 +46,12 @@ __all__ = [
     "sweep_state",
     "write_sweep_state",
 ]
+
+#: Mode of a written sweep state: what ``open(path, "w")`` gives under the umask (mkstemp
+#: would leave 0600, unreadable to the group on a shared file system).
+_UMASK = os.umask(0)
+os.umask(_UMASK)
+_FILE_MODE = 0o666 & ~_UMASK
 
 # ---------------------------------------------------------------------------------------
 # Direct integration of eqs. (31)-(32): a sweep of the detuning
@@ -494,9 +502,20 @@ def write_sweep_state(state, path):
            "period": period, "position": position}
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(out, indent=1, sort_keys=True) + "\n")
-    os.replace(tmp, path)
+    # A unique temporary file beside the target, renamed over it (flexarm.regression.files
+    # does the same for every other output; physics imports no other part of flexarm).
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(json.dumps(out, indent=1, sort_keys=True) + "\n")
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.chmod(tmp, _FILE_MODE)
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp)
+        raise
     return path
 
 
