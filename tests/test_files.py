@@ -77,3 +77,33 @@ def test_sweep_state_round_trip_leaves_no_temporary(tmp_path):
     with pytest.raises(ValueError, match="4 finite numbers"):
         write_sweep_state({"tau": 0.0, "y": [0.1, float("nan"), 0.3, 0.4]}, path)
     assert [p.name for p in tmp_path.iterdir()] == ["0000.json"]
+
+
+def test_svg_and_html_writers_replace_whole(tmp_path, monkeypatch):
+    import matplotlib.pyplot as plt
+
+    from flexarm.view.plots import save_svg
+    from flexarm.view.report import render
+
+    (tmp_path / "t.html.j2").write_text("<p>{{ x }}</p>\n")
+    render({"x": 1}, tmp_path, tmp_path / "out" / "index.html", template="t.html.j2")
+    assert (tmp_path / "out" / "index.html").read_text().strip() == "<p>1</p>"
+
+    fig = plt.figure()
+    save_svg(fig, tmp_path / "out" / "a.svg")
+    assert (tmp_path / "out" / "a.svg").read_text().lstrip().startswith("<?xml")
+
+    fig = plt.figure()
+
+    def broken(path, **kwargs):  # a savefig that dies half-way
+        open(path, "w").write("<svg")
+        raise OSError("disk full")
+
+    monkeypatch.setattr(fig, "savefig", broken)
+    with pytest.raises(OSError, match="disk full"):
+        save_svg(fig, tmp_path / "out" / "a.svg")
+    assert (tmp_path / "out" / "a.svg").read_text().lstrip().startswith("<?xml")
+    assert not plt.fignum_exists(fig.number)  # closed all the same
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["a.svg", "index.html"]
+    for name in ("a.svg", "index.html"):
+        assert _mode(tmp_path / "out" / name) == FILE_MODE

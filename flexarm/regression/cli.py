@@ -17,17 +17,15 @@ mismatch, bad tolerance file), with the reason on stderr.
 from __future__ import annotations
 
 import argparse
-import contextlib
 import json
 import math
-import os
 import sys
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
 from flexarm.regression.accept import accept, accept_target
 from flexarm.regression.diff import DiffResult, diff_snapshots
+from flexarm.regression.files import atomic_write
 from flexarm.regression.render import DEFAULT_MAX_ROWS, format_markdown, format_text
 from flexarm.regression.snapshot import MANIFEST, SnapshotError
 from flexarm.regression.tolerances import DEFAULT_ATOL, DEFAULT_RTOL, load_tolerances
@@ -148,16 +146,7 @@ def _write_json(path: Path, data: dict) -> None:
         if not ours:
             raise SnapshotError(f"--json {path}: exists and is not the output of flexarm diff;"
                                 " not overwritten")
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(json.dumps(data, indent=2, sort_keys=True) + "\n")
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
-        raise
+    atomic_write(path, json.dumps(data, indent=2, sort_keys=True) + "\n")
 
 
 def main_diff(argv: list[str] | None = None) -> int:

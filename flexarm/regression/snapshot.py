@@ -53,13 +53,14 @@ import io
 import json
 import os
 import re
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import xarray as xr
+
+from flexarm.regression.files import atomic_write
 
 __all__ = [
     "FORMAT",
@@ -292,22 +293,6 @@ def _csv_text(columns: list[str], rows: list[list[str]]) -> str:
     return buffer.getvalue()
 
 
-def _atomic_write(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` through a temporary file in the same directory."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(data)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
 def _json_text(obj: Any) -> str:
     return json.dumps(obj, sort_keys=True, indent=2, ensure_ascii=False, allow_nan=False) + "\n"
 
@@ -372,7 +357,7 @@ def write_snapshot(
         columns, rows, meta = snapshot_rows(datasets[name])
         data = _csv_text(columns, rows).encode("utf-8")
         filename = f"{name}.csv"
-        _atomic_write(outdir / filename, data)
+        atomic_write(outdir / filename, data)
         entries[name] = {
             "file": filename,
             "sha256": hashlib.sha256(data).hexdigest(),
@@ -391,7 +376,7 @@ def write_snapshot(
         text = _json_text(manifest)
     except ValueError as err:
         raise ValueError(f"tolerances are not JSON-serialisable without NaN: {err}") from err
-    _atomic_write(outdir / MANIFEST, text.encode("utf-8"))
+    atomic_write(outdir / MANIFEST, text)
 
     written = {entry["file"] for entry in entries.values()}
     for stale in sorted(previous - written):

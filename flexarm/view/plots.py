@@ -6,13 +6,11 @@ output is byte-identical for identical data (no date, fixed hash salt).
 
 from __future__ import annotations
 
-import os
-from pathlib import Path
-
 import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 
+from flexarm.regression.files import replacing
 from flexarm.view.mathtext import label as _axis_label
 
 __all__ = ["plot_continuum", "plot_mode_shapes", "plot_static", "plot_study", "save_svg"]
@@ -29,12 +27,11 @@ def _label(names):
 
 def save_svg(fig, out_path):
     """Save ``fig`` as SVG atomically, with no date in the file; close it."""
-    out_path = Path(out_path)
-    out_path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out_path.with_name(out_path.name + ".tmp")
-    fig.savefig(tmp, format="svg", metadata={"Date": None, "Creator": "flexarm"})
-    plt.close(fig)
-    os.replace(tmp, out_path)
+    try:
+        with replacing(out_path) as tmp:
+            fig.savefig(tmp, format="svg", metadata={"Date": None, "Creator": "flexarm"})
+    finally:
+        plt.close(fig)
 
 
 def plot_study(ds, study_cfg, out_path, cmp=None):

@@ -18,6 +18,7 @@ import jinja2
 import numpy as np
 
 import flexarm
+from flexarm.regression.files import atomic_write
 from flexarm.view.mathtext import math_html, symbol_html, text_html
 
 __all__ = [
@@ -229,11 +230,7 @@ def render(context, template_dir, out_path, template="index.html.j2"):
                              undefined=jinja2.StrictUndefined, trim_blocks=True,
                              lstrip_blocks=True)
     html = env.get_template(template).render(**context)
-    out_path = Path(out_path)
-    out_path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out_path.with_name(out_path.name + ".tmp")
-    tmp.write_text(html)
-    os.replace(tmp, out_path)
+    atomic_write(out_path, html)
 
 
 def _pct(x):

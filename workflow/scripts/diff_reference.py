@@ -11,6 +11,7 @@ import json
 from pathlib import Path
 
 from flexarm.regression.cli import run_diff
+from flexarm.regression.files import atomic_write
 from flexarm.regression.render import diff_to_html_fragment
 from flexarm.regression.snapshot import MANIFEST
 from flexarm.studies.workflow import logged
@@ -39,5 +40,5 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
             f"</p>\n"
         )
     log(data["summary"])
-    Path(sm.output.json).write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
-    Path(sm.output.fragment).write_text(fragment)
+    atomic_write(sm.output.json, json.dumps(data, indent=2, sort_keys=True) + "\n")
+    atomic_write(sm.output.fragment, fragment)
