@@ -12,6 +12,12 @@ rule solve_chunk:
     wildcard_constraints:
         model="published|consistent|continuum",
         chunk=r"\d{4}",
+    group:
+        "solve"
+    threads: 1
+    resources:
+        mem_mb=solve_mem_mb,
+        runtime=solve_runtime,
     params:
         code=CODE_HASH,
         chunk=chunk_params,
@@ -26,6 +32,14 @@ rule merge_study:
         "results/studies/{study}.nc",
     log:
         "logs/merge_study/{study}.log",
+    benchmark:
+        "results/benchmarks/merge_study/{study}.tsv"
+    group:
+        "study"
+    threads: 1
+    resources:
+        mem_mb=study_mem_mb,
+        runtime=1,  # 0.7 CPU s for the paper's studies
     params:
         code=CODE_HASH,
     script:
@@ -41,6 +55,14 @@ rule compare_study:
         "results/tables/{study}.nc",
     log:
         "logs/compare_study/{study}.log",
+    benchmark:
+        "results/benchmarks/compare_study/{study}.tsv"
+    group:
+        "study"
+    threads: 1
+    resources:
+        mem_mb=JOB_MB + 200,  # 100 MB peak measured
+        runtime=1,  # 0.8 CPU s
     params:
         code=CODE_HASH,
         table=lambda w: CFG["studies"][w.study]["published"],

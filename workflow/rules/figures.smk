@@ -14,6 +14,14 @@ rule mode_shapes:
         "results/figures/shapes-{fig}.nc",
     log:
         "logs/mode_shapes/{fig}.log",
+    benchmark:
+        "results/benchmarks/mode_shapes/{fig}.tsv"
+    group:
+        "figures"
+    threads: 1
+    resources:
+        mem_mb=JOB_MB + 200,  # 137 MB peak measured
+        runtime=1,  # 1.0 CPU s
     params:
         code=CODE_HASH,
         fig=lambda w: CFG["mode_shapes"][w.fig],
@@ -30,6 +38,14 @@ rule static_deflection:
         "results/figures/static_deflection.nc",
     log:
         "logs/static_deflection.log",
+    benchmark:
+        "results/benchmarks/static_deflection.tsv"
+    group:
+        "figures"
+    threads: 1
+    resources:
+        mem_mb=JOB_MB + 200,  # 116 MB peak measured
+        runtime=1,  # 0.7 CPU s
     params:
         code=CODE_HASH,
         cfg=CFG["static_deflection"],

@@ -13,6 +13,14 @@ rule resonance_figure:
         "results/figures/resonance-{fig}.nc",
     log:
         "logs/resonance_figure/{fig}.log",
+    benchmark:
+        "results/benchmarks/resonance_figure/{fig}.tsv"
+    group:
+        "figures"
+    threads: 1
+    resources:
+        mem_mb=JOB_MB + 200,  # 142 MB peak measured
+        runtime=1,  # 1.6 CPU s
     params:
         code=CODE_HASH,
         res=RES_PARAMS,
@@ -34,6 +42,12 @@ rule resonance_sweep:
     wildcard_constraints:
         direction="up|down",
         chunk=r"\d{4}",
+    group:
+        "sweep"
+    threads: 1
+    resources:
+        mem_mb=JOB_MB + 200,  # 126 MB peak measured
+        runtime=SWEEP_RUNTIME,
     params:
         code=CODE_HASH,
         res=RES_PARAMS,
@@ -51,6 +65,14 @@ rule resonance_check:
         curve="results/figures/resonance-check-curve.nc",
     log:
         "logs/resonance_check.log",
+    benchmark:
+        "results/benchmarks/resonance_check.tsv"
+    group:
+        "sweep"
+    threads: 1
+    resources:
+        mem_mb=JOB_MB + 200,  # 143 MB peak measured
+        runtime=1,  # 1.3 CPU s
     params:
         code=CODE_HASH,
         res=RES_PARAMS,
