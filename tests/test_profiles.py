@@ -84,3 +84,32 @@ def test_slurm_profile_groups_and_resources(tmp_path):
     env.pop("SBATCH_ACCOUNT")
     out = _snakemake(_workdir(tmp_path / "again"), *slurm, env=env)
     assert "slurm_account" not in out and "slurm_partition=short" in out
+
+
+def _declared(out):
+    """{rule: {resource: value}} of the first job of each rule in a dry run."""
+    declared = {}
+    for rule, _, resources in _jobs(out):
+        if rule not in declared:
+            pairs = resources.removeprefix("resources:").split(", ")
+            declared[rule] = dict(kv.strip().split("=", 1) for kv in pairs if "=" in kv)
+    return declared
+
+
+def test_slurm_set_resources_agree_with_the_rules_and_double_on_a_retry(tmp_path):
+    # The profile's per-rule limits on the cluster: on the first attempt what the rule
+    # declares (a local dry run, where the SLURM profile is not read), twice that on the
+    # retry it allows after SLURM ends a job at a limit.
+    import yaml
+
+    profile = yaml.safe_load((ROOT / "profiles" / "slurm" / "config.yaml").read_text())
+    assert profile["retries"] == 1
+    limits = profile["set-resources"]
+    assert set(limits) <= set(GROUPS), "set-resources names a rule that does not compute"
+    declared = _declared(_snakemake(_workdir(tmp_path), "-n"))
+    for rule, resources in limits.items():
+        for name, expr in resources.items():
+            assert name in ("mem_mb", "runtime"), (rule, name)
+            first = eval(expr, {"attempt": 1})  # noqa: S307 - the profile's own expression
+            assert first == int(declared[rule][name]), (rule, name, expr, declared[rule])
+            assert eval(expr, {"attempt": 2}) == 2 * first, (rule, name, expr)  # noqa: S307

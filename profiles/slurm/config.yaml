@@ -36,11 +36,24 @@ default-resources:
   ?if os.environ.get("SBATCH_PARTITION"):
     slurm_partition: ?os.environ["SBATCH_PARTITION"]
 
-# Per-rule changes for a site whose nodes differ from the measured ones (the rules' own
-# values are in workflow/rules/*.smk, with the measurements), e.g.
-#   set-resources:
-#     resonance_sweep: {runtime: 10}
-#     solve_chunk: {mem_mb: 2000}
+# SLURM ends a job at its time limit (runtime) and its memory limit (mem_mb). A job ended so
+# (a node slower or busier than the measured ones) runs once more, with twice both limits:
+retries: 1
+# Per-rule limits on the cluster, as expressions of `attempt` (1, or 2 on the retry). On the
+# first attempt they equal what the rules declare (workflow/rules/*.smk, measured: README
+# "Running on a SLURM cluster"; tests/test_profiles.py checks that they agree), so edit here
+# for your site's nodes: e.g. `runtime: "5 * attempt"`. The rules whose needs grow with a
+# chunk or a study (solve_chunk: mem_mb and runtime; merge_study: mem_mb) compute them in
+# workflow/rules/common.smk, already times `attempt`; override them here with a constant if
+# your site needs one (e.g. `solve_chunk: {mem_mb: 4000}`).
+set-resources:
+  merge_study: {runtime: "1 * attempt"}
+  compare_study: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
+  mode_shapes: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
+  static_deflection: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
+  resonance_figure: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
+  resonance_sweep: {mem_mb: "500 * attempt"}
+  resonance_check: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
 
 # Short jobs travel together, so a run pays a few queue waits, not one per second of work.
 # A group job holds this many connected pieces of the job graph (group-components):

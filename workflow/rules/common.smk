@@ -82,7 +82,9 @@ VIEW_HASH = source_hash()
 # (README, "Running on a SLURM cluster", has the measurements). Every script runs on one
 # thread. Their peak RSS is 98-172 MB for the paper's config (Snakemake benchmark files); in a
 # SLURM job, Snakemake's own processes add about 280 MB (sacct MaxRSS: the batch step 154 MB,
-# the job step's Snakemake 125 MB).
+# the job step's Snakemake 125 MB). The figures that grow with a chunk or a study are
+# functions here; `attempt` is 1 except on a retry (profiles/slurm: `retries: 1`), when a job
+# that SLURM ended at its memory or time limit runs once more with twice both.
 JOB_MB = 300
 
 
@@ -91,22 +93,22 @@ def chunk_points(wildcards):
     return stop - start
 
 
-def solve_mem_mb(wildcards):
+def solve_mem_mb(wildcards, attempt):
     """Measured 150 MB + 10 kB per point (continuum model, 500 to 50,000 points): twice."""
-    return JOB_MB + 300 + chunk_points(wildcards) // 50
+    return (JOB_MB + 300 + chunk_points(wildcards) // 50) * attempt
 
 
-def solve_runtime(wildcards):
+def solve_runtime(wildcards, attempt):
     """Measured 13 CPU seconds per 50,000 points (continuum model): a minute per 25,000."""
-    return 1 + chunk_points(wildcards) // 25000
+    return (1 + chunk_points(wildcards) // 25000) * attempt
 
 
-def study_mem_mb(wildcards):
+def study_mem_mb(wildcards, attempt):
     """Merging holds a study 2.6 times (measured, 100,000 points x 2 models): 3 times."""
     study = CFG["studies"][wildcards.study]
     n_points = len(next(iter(fxconfig.study_grid(study).values())))
     data_mb = n_points * len(study["models"]) * study["n_modes"] * 5 * 8 / 1e6
-    return JOB_MB + 200 + int(3 * data_mb)
+    return (JOB_MB + 200 + int(3 * data_mb)) * attempt
 
 
 # --- figures -----------------------------------------------------------------------------
@@ -140,9 +142,12 @@ def _sweep_chunks():
 
 
 SWEEP = _sweep_chunks() if CHECK["enabled"] else {"up": [], "down": []}
-# At most 4.2 CPU seconds per detuning measured (21 s for a job of 5): a minute, and one
-# more per 3 detunings.
-SWEEP_RUNTIME = 1 + CHECK["sigmas_per_job"] // 3
+
+
+def sweep_runtime(wildcards, attempt):
+    """At most 4.2 CPU seconds per detuning measured (21 s for a job of 5): a minute, and
+    one more per 3 detunings."""
+    return (1 + CHECK["sigmas_per_job"] // 3) * attempt
 
 
 def sweep_files(direction, ext="nc"):

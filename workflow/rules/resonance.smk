@@ -47,7 +47,7 @@ rule resonance_sweep:
     threads: 1
     resources:
         mem_mb=JOB_MB + 200,  # 126 MB peak measured
-        runtime=SWEEP_RUNTIME,
+        runtime=sweep_runtime,
     params:
         code=CODE_HASH,
         res=RES_PARAMS,
