@@ -3,6 +3,7 @@
 import json
 from pathlib import Path
 
+from flexarm.regression.files import atomic_write
 from flexarm.studies.compare import load_errata, summary_counts
 from flexarm.studies.figures import continuum_difference
 from flexarm.studies.io import open_dataset
@@ -137,7 +138,5 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
                "diff": changes["summary"], "diff_ok": bool(changes["ok"]),
                "trends_not_shown": resonance["n_fail"], "trends": resonance["n_claims"]}
     if getattr(sm.output, "summary", None):
-        tmp = Path(sm.output.summary).with_suffix(".json.tmp")
-        tmp.write_text(json.dumps(summary, indent=1, sort_keys=True) + "\n")
-        tmp.replace(sm.output.summary)
+        atomic_write(sm.output.summary, json.dumps(summary, indent=1, sort_keys=True) + "\n")
     log(f"{hit} of {total} printed cells reproduced within {cfg['tolerance']:g} -> {out}")
