@@ -18,7 +18,9 @@ LOCAL = {"plot_study", "plot_mode_shapes", "plot_static", "plot_continuum", "plo
          "plot_resonance_check", "snapshot", "diff_reference", "report", "all"}
 GROUPS = {"solve_chunk": "solve", "merge_study": "study", "compare_study": "study",
           "mode_shapes": "figures", "static_deflection": "figures",
-          "resonance_figure": "figures", "resonance_sweep": "sweep", "resonance_check": "sweep"}
+          "resonance_figure": "figures", "orthogonality": "figures",
+          "resonance_normalisations": "figures", "resonance_eq33": "figures",
+          "resonance_sweep": "sweep", "resonance_check": "sweep"}
 
 
 def _workdir(path):

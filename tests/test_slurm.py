@@ -32,10 +32,12 @@ APT = "apt-get install slurm-wlm slurmdbd munge mariadb-server"
 
 # The pinned config's computing jobs: 9 solver chunks (6 points, 2 per job, 3 models), the
 # study's merge and comparison, the figure datasets (1 mode-shape, the static deflection, 2
-# frequency responses), 4 sweep chunks (2 per direction) and the check; in four group jobs
-# (profiles/slurm: group-components): solve, study, figures, sweep.
+# frequency responses, and the assumptions' orthogonality, normalisations and eq. 33),
+# 4 sweep chunks (2 per direction) and the check; in four group jobs (profiles/slurm:
+# group-components): solve, study, figures, sweep.
 COMPUTING = {"solve_chunk": 9, "merge_study": 1, "compare_study": 1, "mode_shapes": 1,
-             "static_deflection": 1, "resonance_figure": 2, "resonance_sweep": 4,
+             "static_deflection": 1, "resonance_figure": 2, "orthogonality": 1,
+             "resonance_normalisations": 1, "resonance_eq33": 1, "resonance_sweep": 4,
              "resonance_check": 1}
 GROUPS = ["figures", "solve", "study", "sweep"]
 # What runs on the submit host (localrules).

@@ -43,7 +43,8 @@ retries: 1
 # first attempt they equal what the rules declare (workflow/rules/*.smk, measured: README
 # "Running on a SLURM cluster"; tests/test_profiles.py checks that they agree), so edit here
 # for your site's nodes: e.g. `runtime: "5 * attempt"`. The rules whose needs grow with a
-# chunk or a study (solve_chunk: mem_mb and runtime; merge_study: mem_mb) compute them in
+# chunk, a study or a sweep (solve_chunk: mem_mb and runtime; merge_study: mem_mb;
+# resonance_sweep: runtime, by `sigmas_per_job`) compute them in
 # workflow/rules/common.smk, already times `attempt`; override them here with a constant if
 # your site needs one (e.g. `solve_chunk: {mem_mb: 4000}`).
 set-resources:
@@ -52,16 +53,20 @@ set-resources:
   mode_shapes: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
   static_deflection: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
   resonance_figure: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
-  resonance_sweep: {mem_mb: "500 * attempt"}
+  orthogonality: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
+  resonance_normalisations: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
+  resonance_eq33: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
+  resonance_sweep: {mem_mb: "600 * attempt"}
   resonance_check: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
 
 # Short jobs travel together, so a run pays a few queue waits, not one per second of work.
 # A group job holds this many connected pieces of the job graph (group-components):
 #   solve    solver chunks (results/chunks/): 50 per submission, ~2 CPU-minutes
 #   study    a study's merge + comparison with the print: 10 studies per submission
-#   figures  figure datasets (Figs. 3-15): 20 per submission
+#   figures  figure datasets (Figs. 3-15) and the assumptions (orthogonality, normalisations,
+#            eq. 33): 20 per submission
 #   sweep    the numerical check's sweep chain up and down and the check: one piece
-# The paper's config becomes four SLURM jobs this way (72 jobs without groups).
+# The paper's config becomes four SLURM jobs this way (44 without groups).
 group-components:
   solve: 50
   study: 10

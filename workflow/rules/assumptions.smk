@@ -8,6 +8,14 @@ rule orthogonality:
         "results/figures/orthogonality.nc",
     log:
         "logs/orthogonality.log",
+    benchmark:
+        "results/benchmarks/orthogonality.tsv"
+    group:
+        "figures"
+    threads: 1
+    resources:
+        mem_mb=JOB_MB + 200,  # 139 MB peak measured
+        runtime=1,  # 1.3 CPU s
     params:
         code=CODE_HASH,
         cfg=CFG["orthogonality"],
@@ -20,6 +28,14 @@ rule resonance_normalisations:
         "results/figures/resonance-normalisations.nc",
     log:
         "logs/resonance_normalisations.log",
+    benchmark:
+        "results/benchmarks/resonance_normalisations.tsv"
+    group:
+        "figures"
+    threads: 1
+    resources:
+        mem_mb=JOB_MB + 200,  # 141 MB peak measured
+        runtime=1,  # 3.3 CPU s
     params:
         code=CODE_HASH,
         res={**RES_PARAMS, "figures": RES["figures"]},
@@ -33,6 +49,14 @@ rule resonance_eq33:
         "results/figures/resonance-eq33.nc",
     log:
         "logs/resonance_eq33.log",
+    benchmark:
+        "results/benchmarks/resonance_eq33.tsv"
+    group:
+        "figures"
+    threads: 1
+    resources:
+        mem_mb=JOB_MB + 200,  # 141 MB peak measured
+        runtime=1,  # 1.7 CPU s
     params:
         code=CODE_HASH,
         res=RES_PARAMS,

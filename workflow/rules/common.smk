@@ -80,7 +80,7 @@ VIEW_HASH = source_hash()
 # --- resources ---------------------------------------------------------------------------
 # What one job needs, declared by every computing rule: threads, mem_mb and runtime [min]
 # (README, "Running on a SLURM cluster", has the measurements). Every script runs on one
-# thread. Their peak RSS is 98-172 MB for the paper's config (Snakemake benchmark files); in a
+# thread. Their peak RSS is 85-241 MB for the paper's config (Snakemake benchmark files); in a
 # SLURM job, Snakemake's own processes add about 280 MB (sacct MaxRSS: the batch step 154 MB,
 # the job step's Snakemake 125 MB). The figures that grow with a chunk or a study are
 # functions here; `attempt` is 1 except on a retry (profiles/slurm: `retries: 1`), when a job
@@ -145,9 +145,10 @@ SWEEP = _sweep_chunks() if CHECK["enabled"] else {"up": [], "down": []}
 
 
 def sweep_runtime(wildcards, attempt):
-    """At most 4.2 CPU seconds per detuning measured (21 s for a job of 5): a minute, and
-    one more per 3 detunings."""
-    return (1 + CHECK["sigmas_per_job"] // 3) * attempt
+    """Compiled integration: 2.8 CPU seconds measured for a job of 25 detunings (the kernel
+    loaded from numba's cache; compiling it costs about 3 CPU seconds once): a minute, and
+    one more per 200 detunings."""
+    return (1 + CHECK["sigmas_per_job"] // 200) * attempt
 
 
 def sweep_files(direction, ext="nc"):

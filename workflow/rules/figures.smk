@@ -20,8 +20,8 @@ rule mode_shapes:
         "figures"
     threads: 1
     resources:
-        mem_mb=JOB_MB + 200,  # 137 MB peak measured
-        runtime=1,  # 1.0 CPU s
+        mem_mb=JOB_MB + 200,  # 138 MB peak measured
+        runtime=1,  # 1.3-1.7 CPU s
     params:
         code=CODE_HASH,
         fig=lambda w: CFG["mode_shapes"][w.fig],
@@ -44,8 +44,8 @@ rule static_deflection:
         "figures"
     threads: 1
     resources:
-        mem_mb=JOB_MB + 200,  # 116 MB peak measured
-        runtime=1,  # 0.7 CPU s
+        mem_mb=JOB_MB + 200,  # 137 MB peak measured
+        runtime=1,  # 1.7 CPU s
     params:
         code=CODE_HASH,
         cfg=CFG["static_deflection"],

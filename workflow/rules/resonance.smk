@@ -20,7 +20,7 @@ rule resonance_figure:
     threads: 1
     resources:
         mem_mb=JOB_MB + 200,  # 142 MB peak measured
-        runtime=1,  # 1.6 CPU s
+        runtime=1,  # 1.5-1.9 CPU s
     params:
         code=CODE_HASH,
         res=RES_PARAMS,
@@ -46,7 +46,7 @@ rule resonance_sweep:
         "sweep"
     threads: 1
     resources:
-        mem_mb=JOB_MB + 200,  # 126 MB peak measured
+        mem_mb=JOB_MB + 300,  # 241 MB peak measured (numba and its compiled kernel)
         runtime=sweep_runtime,
     params:
         code=CODE_HASH,
@@ -71,8 +71,8 @@ rule resonance_check:
         "sweep"
     threads: 1
     resources:
-        mem_mb=JOB_MB + 200,  # 143 MB peak measured
-        runtime=1,  # 1.3 CPU s
+        mem_mb=JOB_MB + 200,  # 144 MB peak measured
+        runtime=1,  # 1.8 CPU s
     params:
         code=CODE_HASH,
         res=RES_PARAMS,
