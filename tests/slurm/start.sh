@@ -87,7 +87,11 @@ record mariadbd $!
 wait_for 60 "$D/log/mariadbd.log" MariaDB test -S "$DB_SOCKET"
 
 # --- configuration -------------------------------------------------------------------
-CPUS=$(nproc); [ "$CPUS" -gt 2 ] && CPUS=2
+# The node offers SLURM 6 CPUs, whatever the machine has: each group job of the test asks for
+# 2 (profiles/slurm, cores: 2) but runs its job steps one after another, mostly waiting for
+# Snakemake to start in each step, so the three independent groups (solve, figures, sweep)
+# run side by side instead of queueing for the CPUs one group at a time.
+CPUS=6
 MEM_MB=$(free -m | awk '/^Mem:/ {print $2}')
 CLUSTER=flexarm-ci
 
