@@ -1,8 +1,10 @@
 # A small config for tests/test_slurm.py, pinned here (tests never read config/config.yaml):
-# the paper's Table 3 study (as in config/config.yaml, cut into many chunks so that the
-# solver's group jobs hold several chunks), one mode-shape figure, two frequency-response
-# figures and a short numerical check (two jobs per sweep direction).
-points_per_job: 2
+# the paper's Table 3 study (as in config/config.yaml, cut into chunks of 3 points so that
+# the solver's group job holds several chunks), one mode-shape figure, one frequency-response
+# figure and a short numerical check (two jobs per sweep direction). Every job is a job step
+# that starts Snakemake (2.5-4.5 CPU s), so the config is as small as it can be and still
+# show the groups, the sweep's chain and the comparison.
+points_per_job: 3
 studies:
   table3:
     title: Table 3
@@ -19,7 +21,6 @@ mode_shapes:
 resonance:
   n_points: 81
   figures:
-    fig8: {title: Fig. 8}
     fig11: {title: Fig. 11, vary: chi, values: [1.0, 1.25]}
   check:
     sigma: {start: 1.5, stop: 1.6, num: 2}
