@@ -1,6 +1,6 @@
 # flexarm workflow configuration. Every key is described, with its default, in
 # workflow/schemas/config.schema.yaml. Parameters not varied by a study are 1.
-points_per_job: 500
+points_per_job: auto  # ceil(points / 64), at least 1000: at most 64 jobs per model and study
 tolerance: 1.0e-4
 published_tables: data/published_tables.yaml
 errata: data/errata.yaml

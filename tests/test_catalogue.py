@@ -30,7 +30,8 @@ from flexarm.regression.snapshot import write_snapshot
 from flexarm.studies import config as fxconfig
 from flexarm.studies.compare import load_errata, load_published
 from flexarm.studies.data import PUBLISHED_TABLES
-from flexarm.studies.io import DamagedFileError, merge_chunks
+from flexarm.studies.grid import grid_of
+from flexarm.studies.io import DamagedFileError, merge_study
 from flexarm.studies.recovery import resume
 
 HERE = Path(__file__).resolve().parent
@@ -353,7 +354,7 @@ def merge_a_truncated_chunk(work, capsys):
     path.write_bytes(data[: len(data) // 2])
     yield
     with pytest.raises(DamagedFileError) as err:
-        merge_chunks([path])
+        _merge(path)
     _one_line_error(str(err.value), r"0000\.nc is damaged \(truncated \(\d+ of \d+ bytes\)\); "
                     r"rebuild it with: snakemake --cores 2 --forcerun .*0000\.nc")
 
@@ -365,7 +366,7 @@ def merge_an_overwritten_chunk(work, capsys):
     path.write_bytes(data[:64] + bytes(len(data) - 64))
     yield
     with pytest.raises(DamagedFileError) as err:
-        merge_chunks([path])
+        _merge(path)
     _one_line_error(str(err.value), r"0000\.nc is damaged \(.*HDF error.*\); rebuild it with")
 
 
@@ -375,7 +376,7 @@ def merge_an_empty_chunk(work, capsys):
     path.write_bytes(b"")
     yield
     with pytest.raises(DamagedFileError) as err:
-        merge_chunks([path])
+        _merge(path)
     _one_line_error(str(err.value), r"0000\.nc is damaged \(empty file\)")
 
 
@@ -447,13 +448,19 @@ def resume_leaves_a_live_run_alone(work, capsys):
         holder.wait()
 
 
+_GRID = {"vary": ["chi"], "values": [1.0, 2.0]}
+
+
 def _chunk(work, name="0000.nc"):
-    from flexarm.studies.io import eigen_dataset, write_netcdf
+    from flexarm.studies.io import chunk_dataset, write_netcdf
 
     path = work / "results" / "chunks" / "s" / "published" / name
-    grid = {k: np.ones(2) for k in ("alpha_m1", "alpha_m2", "alpha_M", "alpha_L", "chi")}
-    write_netcdf(eigen_dataset(grid, model="published", n_modes=2), path)
+    write_netcdf(chunk_dataset(grid_of(_GRID), 0, 2, model="published", n_modes=2), path)
     return path
+
+
+def _merge(path):
+    merge_study({"published": [path]}, grid_of(_GRID), path.parent / "merged.nc", study="s")
 
 
 @pytest.mark.parametrize("name", sorted(FILE_CASES))

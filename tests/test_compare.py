@@ -7,9 +7,16 @@ import pytest
 import yaml
 
 from flexarm.studies import config as fxconfig
-from flexarm.studies.compare import compare_study, load_errata, load_published, summary_counts
+from flexarm.studies.compare import (
+    compare_study,
+    load_errata,
+    load_published,
+    summary_counts,
+    table_dim,
+)
 from flexarm.studies.data import ERRATA, PUBLISHED_TABLES
-from flexarm.studies.io import eigen_dataset, merge_chunks, write_netcdf
+from flexarm.studies.grid import grid_of
+from flexarm.studies.io import chunk_dataset, solve_study, write_netcdf
 
 #: The paper's studies, pinned (tests/conftest.py): the user's config is never read.
 PAPER_CONFIG = Path(__file__).resolve().parent / "data" / "paper_config.yaml"
@@ -21,20 +28,12 @@ def paper_studies():
 
 @pytest.fixture(scope="module")
 def comparisons(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("cmp")
     cfg = paper_studies()
     published = load_published(PUBLISHED_TABLES)
     errata = load_errata(ERRATA)
     out = {}
     for name, study in cfg["studies"].items():
-        grid = fxconfig.study_grid(study)
-        paths = []
-        for model in study["models"]:
-            path = tmp / f"{name}-{model}.nc"
-            write_netcdf(eigen_dataset(grid, model=model, n_modes=6, study=name,
-                                       varies=study["vary"]), path)
-            paths.append(path)
-        ds = merge_chunks(paths)
+        ds = solve_study(study, name=name)
         out[name] = compare_study(ds, published[study["published"]], table=study["published"],
                                   errata=errata, tolerance=cfg["tolerance"])
     return out
@@ -52,19 +51,25 @@ def test_consistent_variant_misses_30_cells_of_table_3_only(comparisons):
 
 def test_table5_erratum_is_applied_as_data(comparisons):
     c = comparisons["table5"]
+    assert table_dim(c) == "alpha_L"          # rows indexed by the value compared
     row = int(np.nonzero(c.printed_label.values == 0.75)[0][0])
-    assert float(c.compared_at[row]) == 0.5 and "0.5" in str(c.erratum.values[row])
-    others = [i for i in range(c.sizes["row"]) if i != row]
-    np.testing.assert_array_equal(c.compared_at.values[others], c.printed_label.values[others])
+    assert float(c.alpha_L[row]) == 0.5 and "0.5" in str(c.erratum.values[row])
+    assert c.sel(alpha_L=0.5).printed_label == 0.75
+    others = [i for i in range(c.sizes["alpha_L"]) if i != row]
+    np.testing.assert_array_equal(c.alpha_L.values[others], c.printed_label.values[others])
+
+
+def test_joint_table_carries_both_parameters(comparisons):
+    c = comparisons["table2"]
+    assert table_dim(c) == "alpha_m1"
+    np.testing.assert_array_equal(c.alpha_m1.values, c.alpha_m2.values)
 
 
 def test_without_the_erratum_the_075_row_is_not_reproduced(comparisons, tmp_path):
     study = paper_studies()["studies"]["table5"]
-    path = tmp_path / "t5.nc"
-    write_netcdf(eigen_dataset(fxconfig.study_grid(study), model="published", n_modes=6,
-                               varies=study["vary"]), path)
     published = load_published(PUBLISHED_TABLES)["table5"]
-    c = compare_study(merge_chunks([path]), published, table="table5", errata=[], tolerance=1e-4)
+    c = compare_study(solve_study(study, models=["published"]), published, table="table5",
+                      errata=[], tolerance=1e-4)
     ok = c.reproduced.sel(model="published").values
     row = int(np.nonzero(c.printed_label.values == 0.75)[0][0])
     assert not ok[row].any() and ok.sum() == 30 - 6
@@ -76,8 +81,8 @@ def test_without_the_erratum_the_075_row_is_not_reproduced(comparisons, tmp_path
 def test_interrupted_write_leaves_no_file(tmp_path, monkeypatch):
     import xarray as xr
 
-    ones = {k: np.ones(2) for k in ("alpha_m1", "alpha_m2", "alpha_M", "alpha_L", "chi")}
-    ds = eigen_dataset(ones, model="published", n_modes=2)
+    ds = chunk_dataset(grid_of({"vary": ["chi"], "values": [1, 2]}), 0, 2, model="published",
+                       n_modes=2)
 
     def boom(self, path, *a, **k):
         Path(path).write_bytes(b"half a file")

@@ -37,11 +37,14 @@ def test_every_schema_key_has_description_and_default():
             node = schema["$defs"][node["$ref"].split("/")[-1]]
         return node
 
+    # a study gives either vary + values or axes: neither is required nor has a default
+    alternatives = {"study.vary", "study.values", "study.axes"}
+
     def walk(node, path):
         for key, sub in node.get("properties", {}).items():
             sub = resolve(sub)
             assert "description" in sub, f"{path}.{key} has no description"
-            required = key in node.get("required", [])
+            required = key in node.get("required", []) or f"{path}.{key}" in alternatives
             assert "default" in sub or required or path.endswith("values"), \
                 f"{path}.{key} has no default"
             walk(sub, f"{path}.{key}")
@@ -62,15 +65,15 @@ def set_in(cfg, path, value):
 
 
 @pytest.mark.parametrize("path, value, message", [
-    (["bogus"], 1, (r"config\.bogus: unknown key 'bogus'; allowed here: errata, max_table_rows, "
-                    r"mode_shapes")),
+    (["bogus"], 1, (r"config\.bogus: unknown key 'bogus'; allowed here: diff_max_cells, "
+                    r"errata, max_points")),
     (["studies", "table1", "colour"], "red", r"config\.studies\.table1\.colour: unknown key"),
     (["studies", "table1", "fixed", "gamma"], 1,
      r"fixed\.gamma: unknown key 'gamma'; allowed here: alpha_L, alpha_M, alpha_m1, alpha_m2, chi"),
     (["points_per_job"], "many", (r"config\.points_per_job: value 'many' is not allowed; allowed: "
-                                 r"a value of type integer")),
+                                 r"a whole number >= 1, or auto")),
     (["points_per_job"], 0,
-     r"config\.points_per_job: value 0 is not allowed; allowed: a value >= 1"),
+     r"config\.points_per_job: value 0 is not allowed; allowed: a whole number >= 1, or auto"),
     (["tolerance"], 0, r"config\.tolerance: value 0 is not allowed; allowed: a value > 0"),
     (["studies", "table1", "values"], [], (r"config\.studies\.table1\.values: value \[\] is not "
                                           r"allowed; allowed: a list of at least 1 item")),
@@ -121,3 +124,65 @@ def test_large_grid_is_chunked_not_one_job_per_point(cfg):
     assert [b - a for a, b in fxconfig.chunks(out, "big")] == [3000, 3000, 3000, 1000]
     grid = fxconfig.study_grid(out["studies"]["big"])
     assert grid["alpha_m2"][-1] == 20 and set(grid["chi"]) == {1.0}
+
+
+MAP = {"axes": {"chi": {"start": 0.25, "stop": 4, "num": 40}, "alpha_m2": [0, 5, 10]},
+       "fixed": {"alpha_M": 1}, "models": ["published"],
+       "contours": [{"modes": [2, 1], "level": 3}]}
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"axes": {"chi": [1, 2], "alpha_m2": []}},
+     (r"config\.studies\.map\.axes\.alpha_m2: value \[\] is not allowed; allowed: a list of at "
+      r"least 1 item")),
+    ({"axes": {}}, r"config\.studies\.map\.axes: value \{\} is not allowed"),
+    ({"axes": {"gamma": [1]}},
+     r"axes: axis 'gamma' is not allowed; allowed: one of the parameters"),
+    ({"fixed": {"chi": 2}}, r"map\.fixed\.chi: chi is an axis here; allowed: fix only parameters"),
+    ({"vary": ["chi"], "values": [1]}, r"map: both 'axes' and 'vary'/'values' are given"),
+    ({"axes": {"chi": [1, 2, 1]}}, r"axes\.chi: value 1\.0 appears twice"),
+    ({"axes": {"chi": [1, 0]}}, r"axes\.chi\[1\]: value 0\.0 is not allowed for chi; allowed: > 0"),
+    ({"axes": {"chi": {"start": 2, "stop": 1, "num": 3}}}, r"axes\.chi\.stop: value 1 .* >= start"),
+    ({"axes": {"chi": {"start": 0, "stop": 1, "num": 3}}}, r"axes\.chi\.start: value 0 .* > 0"),
+    ({"axes": {"chi": {"start": 1, "stop": 1, "num": 3}}},
+     r"axes\.chi: \{start: 1, stop: 1, num: 3\} repeats grid points"),
+    ({"axes": {"chi": {"start": 1, "stop": 2, "num": 4000},
+               "alpha_m2": {"start": 0, "stop": 1, "num": 4000}}},
+     (r"config\.studies\.map: a grid of 4,000 x 4,000 = 16,000,000 points is not allowed; "
+      r"allowed: at most max_points = 10,000,000")),
+    ({"points_per_job": 1, "axes": {"chi": {"start": 1, "stop": 2, "num": 20000}}},
+     r"map\.points_per_job: 1 points per job would split 20,000 points into 20,000 jobs"),
+    ({"contours": [{"modes": [9, 1], "level": 3}]}, r"map\.contours: mode 9 is not allowed"),
+    ({"published": "table1"}, r"map\.published: .* a grid of 2 axes"),
+])
+def test_bad_axes_are_named(cfg, change, message):
+    cfg["studies"]["map"] = {**copy.deepcopy(MAP), **change}
+    with pytest.raises(fxconfig.ConfigError, match=message):
+        fxconfig.check(cfg)
+
+
+def test_product_grid_is_planned_from_its_size(cfg):
+    cfg["points_per_job"] = "auto"
+    cfg["studies"]["map"] = copy.deepcopy(MAP)
+    cfg["studies"]["huge"] = {"axes": {"chi": {"start": 1, "stop": 2, "num": 1000},
+                                       "alpha_m2": {"start": 0, "stop": 1, "num": 1000}},
+                              "models": ["published"]}
+    out = fxconfig.check(cfg)
+    assert fxconfig.chunks(out, "map") == [(0, 120)]
+    chunks = fxconfig.chunks(out, "huge")
+    assert len(chunks) == 64 and chunks[-1][1] == 10**6 and chunks[0] == (0, 15625)
+    cfg["max_points"] = 999_999
+    with pytest.raises(fxconfig.ConfigError, match=r"raise max_points"):
+        fxconfig.check(cfg)
+
+
+def test_a_key_given_twice_is_refused(tmp_path):
+    path = tmp_path / "c.yaml"
+    path.write_text("studies:\n  m:\n    axes:\n      chi: [1, 2]\n      alpha_m2: [1]\n"
+                    "      chi: [3]\n")
+    with pytest.raises(fxconfig.ConfigError,
+                       match=r"config\.studies\.m\.axes\.chi: key 'chi' is given twice .*lines 4 "
+                             r"and 6.*an axis once"):
+        fxconfig.check_unique_keys([path])
+    path.write_text("studies:\n  m:\n    axes: {chi: [1, 2], alpha_m2: [1]}\n")
+    fxconfig.check_unique_keys([path])

@@ -5,7 +5,7 @@ import pytest
 import xarray as xr
 
 from flexarm.studies import figures
-from flexarm.studies.io import eigen_dataset, merge_chunks, write_netcdf
+from flexarm.studies.io import solve_study, write_netcdf
 from flexarm.view import plots
 
 ONES = {k: np.ones(1) for k in ("alpha_m1", "alpha_m2", "alpha_M", "alpha_L", "chi")}
@@ -49,15 +49,12 @@ def test_static_dataset_matches_fem_and_paper_beam_numbers(tmp_path):
 
 
 def test_continuum_difference_sign_pattern(tmp_path):
-    paths = []
-    for model in ("published", "continuum"):
-        path = tmp_path / f"{model}.nc"
-        write_netcdf(eigen_dataset(ONES, model=model, n_modes=6, varies=["chi"]), path)
-        paths.append(path)
-    d = figures.continuum_difference(merge_chunks(paths))
+    ds = solve_study({"vary": ["chi"], "values": [1.0]}, models=["published", "continuum"])
+    d = figures.continuum_difference(ds)
     rel = d.relative_difference.values[0]
     assert rel[0] > 0.05 and rel[1] < -0.15            # +6.1 % and -18.7 % at all ones
-    assert np.isnan(merge_chunks(paths).B2.sel(model="continuum")).all()
+    assert np.isnan(ds.B2.sel(model="continuum")).all()
+    assert d.attrs["dims"] == "chi"
 
 
 def test_plots_are_deterministic_svg(tmp_path):

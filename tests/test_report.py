@@ -1,8 +1,7 @@
 """Report context: long grids are sampled in the tables, printed rows always shown."""
 
-import numpy as np
-
-from flexarm.studies.io import eigen_dataset, merge_chunks, write_netcdf
+from flexarm.studies.io import solve_study
+from flexarm.view.mathtext import symbol_html
 from flexarm.view.report import _shown_rows, provenance, study_context, trace_links
 
 
@@ -14,16 +13,24 @@ def test_shown_rows_keeps_compared_rows_and_ends():
 
 
 def test_long_study_table_is_sampled(tmp_path):
-    n = 200
-    grid = {k: np.ones(n) for k in ("alpha_m1", "alpha_m2", "alpha_M", "alpha_L", "chi")}
-    grid["alpha_m2"] = np.linspace(0, 20, n)
-    path = tmp_path / "s.nc"
-    write_netcdf(eigen_dataset(grid, model="published", n_modes=2, varies=["alpha_m2"]), path)
-    ds = merge_chunks([path])
-    cfg = {"vary": ["alpha_m2"], "title": "T", "caption": "", "fixed": {}, "published": ""}
+    cfg = {"vary": ["alpha_m2"], "values": {"start": 0, "stop": 20, "num": 200}, "title": "T",
+           "caption": "", "fixed": {}, "published": ""}
+    ds = solve_study(cfg, models=["published"], n_modes=2)
     ctx = study_context("t", cfg, ds, max_rows=25)
     assert ctx["npoints"] == 200 and ctx["nshown"] == len(ctx["groups"]) <= 25
     assert ctx["groups"][0]["value"] == "0" and ctx["groups"][-1]["value"] == "20"
+
+
+def test_map_study_table_is_sampled_over_its_points():
+    cfg = {"axes": {"chi": [0.5, 1, 2], "alpha_m2": {"start": 0, "stop": 10, "num": 11}},
+           "title": "M", "caption": "", "fixed": {"alpha_M": 1.0}, "published": ""}
+    ds = solve_study(cfg, models=["published"], n_modes=2)
+    ctx = study_context("m", cfg, ds, max_rows=5)
+    assert ctx["npoints"] == 33 and ctx["maps"] and ctx["shape"] == "3 × 11"
+    chi, alpha_m2 = symbol_html("chi"), symbol_html("alpha_m2")
+    assert ctx["groups"][0]["value"] == f"{chi} = 0.5, {alpha_m2} = 0"
+    assert ctx["groups"][-1]["value"] == f"{chi} = 2, {alpha_m2} = 10"
+    assert ctx["varies"] == f"{chi} × {alpha_m2}"
 
 
 def test_provenance_names_date_host_platform_python():

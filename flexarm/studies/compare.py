@@ -14,7 +14,7 @@ import xarray as xr
 
 from flexarm.studies.data import ERRATA, PUBLISHED_TABLES, read_yaml
 
-__all__ = ["compare_study", "load_errata", "load_published", "summary_counts"]
+__all__ = ["compare_study", "load_errata", "load_published", "summary_counts", "table_dim"]
 
 
 def load_published(path=PUBLISHED_TABLES):
@@ -40,13 +40,19 @@ def _row_map(errata, table):
     return out
 
 
+def table_dim(cmp):
+    """The dimension of a comparison dataset's printed rows (the varied parameter)."""
+    return next(d for d in cmp["printed"].dims if d != "mode")
+
+
 def compare_study(ds, printed, *, table, errata=(), tolerance=1e-4):
     """Comparison Dataset of one study's computed ``beta_bar`` with its printed table.
 
     Parameters
     ----------
     ds : xarray.Dataset
-        Merged study (dims model, point, mode) from :func:`flexarm.studies.io.merge_chunks`.
+        A one-dimensional study (dims model, <parameter>, mode) from
+        :func:`flexarm.studies.io.merge_study`.
     printed : dict
         The study's printed table from :func:`load_published`.
     table : str
@@ -59,49 +65,58 @@ def compare_study(ds, printed, *, table, errata=(), tolerance=1e-4):
     Returns
     -------
     xarray.Dataset
-        Dims ``row`` (printed rows, in printed order) and ``mode``; variables ``printed``,
-        ``compared_at`` (value of the varied parameter of the computed row compared),
+        The printed rows, in printed order, along the study's dimension (named after the
+        varied parameter, whose values are those of the computed rows compared; other
+        varied parameters are coordinates along it, as in the study), and ``mode``;
+        ``printed_label`` (the row's label as printed), ``erratum``; variables ``printed``,
         ``computed``, ``difference`` (computed - printed) and ``reproduced`` per model.
     """
-    varied = ds.attrs["varies"].split()[0]
+    dim = next(d for d in ds["beta_bar"].dims if d not in ("model", "mode"))
+    along = [str(c) for c in ds.coords if ds[c].dims == (dim,)]
     remap = _row_map(errata, table)
     labels = list(printed["rows"])
     n_print = len(next(iter(printed["rows"].values())))
     modes = ds.mode.values[:n_print]
-    grid = ds[varied].values
+    grid = ds[dim].values
     pvals = np.array([printed["rows"][lab] for lab in labels])
     at = np.array([remap.get(lab, (lab, ""))[0] for lab in labels])
+    if len(set(at.tolist())) != len(at):
+        raise ValueError(f"{table}: two printed rows are compared with one {dim} value")
     notes = [remap.get(lab, (lab, ""))[1] for lab in labels]
     computed = np.full((ds.sizes["model"], len(labels), len(modes)), np.nan)
+    hits = []
     for i, v in enumerate(at):
         hit = np.nonzero(np.isclose(grid, v, rtol=0, atol=1e-12))[0]
+        hits.append(hit[0] if hit.size else -1)
         if hit.size:
-            computed[:, i, :] = ds["beta_bar"].isel(point=hit[0], mode=slice(0, len(modes))).values
+            computed[:, i, :] = ds["beta_bar"].isel({dim: hit[0], "mode": slice(0, len(modes))})\
+                .transpose("model", "mode").values
     diff = computed - pvals[None]
     with np.errstate(invalid="ignore"):
         ok = np.abs(diff) <= tolerance + 1e-12
     coords = {
         "model": ds.model.values,
-        "row": ("row", np.arange(len(labels)), {"long_name": "printed row", "units": "1"}),
+        dim: (dim, at, {"long_name": f"{dim} of the computed row compared", "units": "1"}),
         "mode": ("mode", modes, {"long_name": "mode number", "units": "1"}),
-        "printed_label": ("row", np.array(labels),
-                          {"long_name": f"{varied} as printed", "units": "1"}),
-        "compared_at": ("row", at, {"long_name": f"{varied} of the computed row compared",
-                                    "units": "1"}),
-        "erratum": ("row", np.array(notes, dtype=object), {"long_name": "erratum applied"}),
+        "printed_label": (dim, np.array(labels),
+                          {"long_name": f"{dim} as printed", "units": "1"}),
+        "erratum": (dim, np.array(notes, dtype=object), {"long_name": "erratum applied"}),
     }
+    for c in along:
+        if c != dim:
+            vals = np.array([ds[c].values[h] if h >= 0 else np.nan for h in hits])
+            coords[c] = (dim, vals, dict(ds[c].attrs))
     data = {
-        "printed": (("row", "mode"), pvals, {"long_name": "beta_bar as printed in the paper",
-                                            "units": "1", "source": f"paper {table}"}),
-        "computed": (("model", "row", "mode"), computed,
+        "printed": ((dim, "mode"), pvals, {"long_name": "beta_bar as printed in the paper",
+                                           "units": "1", "source": f"paper {table}"}),
+        "computed": (("model", dim, "mode"), computed,
                      {"long_name": "beta_bar computed by flexarm", "units": "1"}),
-        "difference": (("model", "row", "mode"), diff,
+        "difference": (("model", dim, "mode"), diff,
                        {"long_name": "computed minus printed beta_bar", "units": "1"}),
-        "reproduced": (("model", "row", "mode"), ok,
+        "reproduced": (("model", dim, "mode"), ok,
                        {"long_name": f"|difference| <= {tolerance:g}", "units": "1"}),
     }
-    attrs = {"table": table, "varies": ds.attrs["varies"], "tolerance": tolerance,
-             "caption": printed.get("caption", "")}
+    attrs = {"table": table, "tolerance": tolerance, "caption": printed.get("caption", "")}
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 

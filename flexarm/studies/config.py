@@ -17,17 +17,19 @@ import math
 import re
 
 import jsonschema
-import numpy as np
 import yaml
 
 from flexarm.physics.modal import PARAMETERS
 from flexarm.regression.tolerances import validate_tolerances
 from flexarm.studies.data import CONFIG_SCHEMA, read_yaml
+from flexarm.studies.grid import axis_size, axis_values, chunk_bounds, grid_of, points_per_job
 
 __all__ = [
+    "MAX_JOBS",
     "SCHEMA_PATH",
     "ConfigError",
     "check",
+    "check_unique_keys",
     "chunks",
     "config_hash",
     "load_schema",
@@ -84,6 +86,8 @@ def _allowed(err):
     if v == "pattern":
         return f"a string matching {s}"
     if v == "oneOf":
+        if any(b.get("enum") == ["auto"] for b in s):
+            return "a whole number >= 1, or auto"
         return "a list of numbers, or {start, stop, num}"
     if v == "minLength":
         return "a non-empty string"
@@ -96,6 +100,9 @@ def _schema_error(err):
         extra = sorted(set(err.instance) - set(err.schema.get("properties", {})))
         return ConfigError(f"{_key(path + [extra[0]])}: unknown key {extra[0]!r}; allowed here: "
                            f"{_allowed(err)[len('only the keys '):]}")
+    if "axes" in path and ("propertyNames" in err.schema_path or err.validator == "propertyNames"):
+        return ConfigError(f"{_key(path)}: axis {err.instance!r} is not allowed; allowed: one "
+                           f"of the parameters {', '.join(PARAMETERS)}")
     if err.validator == "propertyNames" or "propertyNames" in err.schema_path:
         return ConfigError(f"{_key(path)}: study name {err.instance!r} is not allowed; "
                            f"use letters, digits and underscores, starting with a letter")
@@ -142,9 +149,12 @@ def _types(schema):
 def _branch(value, schema, root):
     """The ``oneOf`` branch of ``schema`` whose container type is that of ``value``."""
     kind = "object" if isinstance(value, dict) else "array" if isinstance(value, list) else None
+    numeric = isinstance(value, (int, float)) and not isinstance(value, bool) or (
+        isinstance(value, str) and _NUMBER_TEXT.fullmatch(value.strip()) is not None)
     for sub in schema["oneOf"]:
         sub = _resolve(sub, root)
-        if kind in _types(sub):
+        if kind in _types(sub) or (kind is None and numeric and
+                                   _types(sub) & {"number", "integer"}):
             return sub
     return {}
 
@@ -248,7 +258,9 @@ def check(config, schema=None, *, published=None):
     if errors:
         # oneOf errors hide the informative sub-error; surface the deepest one.
         err = errors[0]
-        if err.validator == "oneOf" and err.context:
+        auto = err.validator == "oneOf" and any(
+            b.get("enum") == ["auto"] for b in err.validator_value)
+        if err.validator == "oneOf" and err.context and not auto:
             # the branch of the right type says what is wrong (e.g. an empty list)
             deepest = max(err.context, key=lambda e: len(e.absolute_path))
             typed = [e for e in err.context if e.validator != "type"]
@@ -264,7 +276,7 @@ def check(config, schema=None, *, published=None):
     except ValueError as exc:
         raise ConfigError(f"config.{exc}") from None
     for name, study in cfg["studies"].items():
-        _check_grid(f"config.studies.{name}", study, config["studies"][name])
+        _check_study_grid(f"config.studies.{name}", study, config["studies"][name], cfg)
         if published is not None and study["published"] and study["published"] not in published:
             raise ConfigError(f"config.studies.{name}.published: value {study['published']!r} "
                               f"is not allowed; allowed: one of {', '.join(sorted(published))} "
@@ -433,32 +445,134 @@ def _check_solver_domain(base, models, n_modes, vary, fixed, checked):
                 refuse(key, model, **{p: x for p in vary}, **fixed)
 
 
+#: Most jobs one study may make per model (points_per_job set too small stops the run).
+MAX_JOBS = 10_000
+
+
+def _check_axis(key, name, spec):
+    """One axis (or a vary study's values): not empty, start <= stop, distinct, in domain."""
+    if isinstance(spec, dict):
+        if spec["stop"] < spec["start"]:
+            raise ConfigError(f"{key}.stop: value {spec['stop']!r} is not allowed; "
+                              f"allowed: >= start ({spec['start']!r})")
+        if spec["num"] > 1 and spec["stop"] == spec["start"]:
+            raise ConfigError(f"{key}: {{start: {spec['start']!r}, stop: {spec['stop']!r}, "
+                              f"num: {spec['num']!r}}} repeats grid points; allowed: stop > "
+                              f"start when num > 1")
+        for end in ("start", "stop"):  # the domain is an interval: the ends suffice
+            _check_value(f"{key}.{end}", name, spec[end])
+        return
+    if not spec:
+        raise ConfigError(f"{key}: the axis is empty; allowed: a list of at least 1 value")
+    seen = set()
+    for i, x in enumerate(float(v) for v in spec):
+        if x in seen:
+            raise ConfigError(f"{key}: value {x!r} appears twice; allowed: distinct grid values")
+        seen.add(x)
+        _check_value(f"{key}[{i}]", name, x)
+
+
+def _check_study_grid(base, study, raw, cfg):
+    """Checks of a study's grid: vary + values or axes, fixed, size, jobs."""
+    has_axes = bool(raw.get("axes"))
+    if has_axes and ("vary" in raw or "values" in raw):
+        raise ConfigError(f"{base}: both 'axes' and 'vary'/'values' are given; allowed: axes "
+                          f"(a product grid) or vary + values (parameters set together)")
+    if not has_axes and not ("vary" in raw and "values" in raw):
+        missing = "values" if "vary" in raw else "vary"
+        raise ConfigError(f"{base}: missing required key {missing!r} (or give 'axes')")
+    varied = list(study["axes"]) if has_axes else list(study["vary"])
+    both = [p for p in varied if p in raw.get("fixed", {})]
+    if both:
+        what = "an axis here" if has_axes else f"varied here (vary: {study['vary']})"
+        raise ConfigError(f"{base}.fixed.{both[0]}: {both[0]} is {what}; "
+                          f"allowed: fix only parameters not varied")
+    for p, v in study["fixed"].items():
+        _check_value(f"{base}.fixed.{p}", p, v)
+    study["fixed"] = {p: v for p, v in study["fixed"].items() if p not in varied}
+    if has_axes:
+        for p, spec in study["axes"].items():
+            _check_axis(f"{base}.axes.{p}", p, spec)
+        sizes = [axis_size(spec) for spec in study["axes"].values()]
+    else:
+        for p in study["vary"]:
+            _check_axis(f"{base}.values", p, study["values"])
+        sizes = [axis_size(study["values"])]
+    if study["published"] and len(sizes) > 1:
+        raise ConfigError(f"{base}.published: value {study['published']!r} is not allowed for a "
+                          f"grid of {len(sizes)} axes; allowed: \"\" (a printed table has one)")
+    n = math.prod(sizes)
+    if n > cfg["max_points"]:
+        shape = " x ".join(f"{k:,}" for k in sizes)
+        raise ConfigError(f"{base}: a grid of {shape} = {n:,} points is not allowed; allowed: "
+                          f"at most max_points = {cfg['max_points']:,} (raise max_points to "
+                          f"run it)")
+    per = points_per_job(study["points_per_job"] or cfg["points_per_job"], n)
+    jobs = -(-n // per)
+    if jobs > MAX_JOBS:
+        raise ConfigError(f"{base}.points_per_job: {per} points per job would split {n:,} points "
+                          f"into {jobs:,} jobs per model; allowed: at most {MAX_JOBS:,} jobs "
+                          f"(a larger value, or auto)")
+    for c in study["contours"]:
+        bad = [m for m in c["modes"] if m > study["n_modes"]]
+        if bad:
+            raise ConfigError(f"{base}.contours: mode {bad[0]} is not allowed; allowed: modes "
+                              f"1 to n_modes = {study['n_modes']}")
+
+
 def study_values(study):
-    """The grid values of a study as a list of floats."""
-    v = study["values"]
-    if isinstance(v, dict):
-        return [float(x) for x in np.linspace(v["start"], v["stop"], v["num"])]
-    return [float(x) for x in v]
+    """The grid values of a one-dimensional study or figure (vary + values) as floats."""
+    return [float(x) for x in axis_values(study["values"])]
 
 
 def study_grid(study):
-    """Parameter arrays of a (checked) study: dict name -> array over grid points."""
-    values = np.asarray(study_values(study))
-    grid = {}
-    for p in PARAMETERS:
-        if p in study["vary"]:
-            grid[p] = values
-        else:
-            grid[p] = np.full(values.shape, float(study["fixed"].get(p, 1.0)))
-    return grid
+    """Parameter arrays of a (checked) figure or small study: name -> array over its points
+    (C order). Large studies are solved chunk by chunk: see :func:`chunks`."""
+    return grid_of(study).parameters()
 
 
 def chunks(cfg, name):
-    """Chunk boundaries [(start, stop), ...] of a checked study's grid."""
+    """Chunk ranges [(start, stop), ...] of a checked study's grid (C-order point numbers);
+    computed from the grid's size alone."""
     study = cfg["studies"][name]
-    per = study["points_per_job"] or cfg["points_per_job"]
-    n = len(study_values(study))
-    return [(i, min(i + per, n)) for i in range(0, n, per)]
+    grid = grid_of(study)
+    return chunk_bounds(grid.size, points_per_job(study["points_per_job"] or
+                                                  cfg["points_per_job"], grid.size))
+
+
+def _duplicate_key(node, path):
+    """(path, key, first line, line) of the first key given twice in a YAML node tree."""
+    if isinstance(node, yaml.MappingNode):
+        seen = {}
+        for key_node, value_node in node.value:
+            key = key_node.value
+            if key in seen:
+                return path, key, seen[key], key_node.start_mark.line + 1
+            seen[key] = key_node.start_mark.line + 1
+            found = _duplicate_key(value_node, f"{path}.{key}")
+            if found:
+                return found
+    elif isinstance(node, yaml.SequenceNode):
+        for i, item in enumerate(node.value):
+            found = _duplicate_key(item, f"{path}[{i}]")
+            if found:
+                return found
+    return None
+
+
+def check_unique_keys(paths):
+    """Refuse config files that give a key twice in one mapping.
+
+    YAML keeps the last of two equal keys without a word: an axis given twice would lose
+    its first values. Raises :class:`ConfigError` naming the key, the file and the lines.
+    """
+    for path in paths:
+        with open(path) as fh:
+            found = _duplicate_key(yaml.compose(fh, Loader=yaml.SafeLoader), "config")
+        if found:
+            where, key, first, line = found
+            raise ConfigError(f"{where}.{key}: key {key!r} is given twice ({path}, lines {first} "
+                              f"and {line}); allowed: each key once (an axis once)")
 
 
 def config_hash(cfg):

@@ -179,13 +179,13 @@ def continuum_difference(ds, paper_model="published"):
     Parameters
     ----------
     ds : xarray.Dataset
-        A merged study (:func:`flexarm.studies.io.merge_chunks`) holding ``paper_model`` and
+        A merged study (:func:`flexarm.studies.io.merge_study`) holding ``paper_model`` and
         ``"continuum"`` along ``model``.
 
     Returns
     -------
     xarray.Dataset
-        ``paper``, ``continuum`` (point, mode) and ``relative_difference``
+        ``paper``, ``continuum`` (the study's grid dims, mode) and ``relative_difference``
         (paper - continuum) / continuum [-], with the study's parameter coordinates.
     """
     paper = ds.beta_bar.sel(model=paper_model, drop=True)
@@ -198,7 +198,8 @@ def continuum_difference(ds, paper_model="published"):
         "relative_difference": rel.assign_attrs(
             long_name="(paper - continuum) / continuum", units="1"),
     })
-    out.attrs = _attrs(varies=ds.attrs.get("varies", ""), paper_model=paper_model)
+    dims = [str(d) for d in paper.dims if d != "mode"]
+    out.attrs = _attrs(dims=" ".join(dims), paper_model=paper_model)
     return out
 
 

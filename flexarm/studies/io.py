@@ -1,24 +1,75 @@
-"""Datasets and files: eigenvalue chunks, merged studies, atomic NetCDF writes.
+"""Datasets and files: chunks of a study, the merged parameter-indexed study, NetCDF writes.
 
-Every dataset here is an :class:`xarray.Dataset` with ``units`` and ``long_name`` on each
-variable and coordinate, written to NetCDF by :func:`write_netcdf` (to a temporary file
-beside the target, then renamed, so an interrupted job never leaves a half-written file).
+A merged study file (:func:`merge_study`) has the dimensions ``model``, one per grid
+dimension - named after its parameter (``chi``, ``alpha_m2``, ...), with the grid's values
+as the index coordinate - and ``mode``, so that ``ds.sel(chi=2.0, alpha_m2=5.0)`` and
+``ds.beta_bar.sel(mode=1).plot()`` work on the file as written.  A jointly varied study
+(``vary: [alpha_m1, alpha_m2]``, the paper's Table 2) has one dimension, named after the
+first varied parameter, and the other varied parameters are coordinates along it:
+``ds.sel(alpha_m1=5.0)`` and ``ds.sel(alpha_m2=5.0)`` both work (one at a time: xarray
+selects on one index per dimension).  Parameters not varied are scalar coordinates.
+
+Storage: every data variable is zlib-compressed (level 4, shuffle) in chunks holding all
+modes of one model over a block of about 64k values of the grid's trailing dimensions, the
+pattern of the workflow's reads (whole blocks for the snapshot, the diff and the maps; one
+chunk for a point).  CF global attributes (``Conventions``, ``title``, ``history``,
+``source``, ``references``) are written on every study file; ``history`` names the steps,
+without a time stamp (same inputs, same bytes).
+
+Every file is written to a temporary file beside the target and renamed, so an interrupted
+job never leaves a half-written file.  :func:`merge_study` streams chunk by chunk through
+netCDF4: its memory does not grow with the grid.
 """
 
 from __future__ import annotations
 
+import math
+import tempfile
+import time
 from pathlib import Path
 
+import netCDF4
 import numpy as np
 import xarray as xr
 
 import flexarm
 from flexarm.physics import eigen, modal
 from flexarm.regression.files import replacing
+from flexarm.studies.grid import Grid
 from flexarm.studies.recovery import damage
 
-__all__ = ["PARAMETER_LONG_NAMES", "DamagedFileError", "eigen_dataset", "merge_chunks",
-           "open_dataset", "write_netcdf"]
+__all__ = [
+    "COMPRESSION",
+    "CONVENTIONS",
+    "PARAMETER_LONG_NAMES",
+    "DamagedFileError",
+    "REFERENCES",
+    "cf_attributes",
+    "chunk_dataset",
+    "merge_study",
+    "open_dataset",
+    "open_study",
+    "solve_study",
+    "write_netcdf",
+]
+
+#: CF version the study files follow.
+CONVENTIONS = "CF-1.10"
+#: The paper, for the ``references`` attribute.
+REFERENCES = (
+    "Modal characterization with nonlinear behaviors of a two-link flexible manipulator "
+    "(the paper whose tables flexarm rebuilds; docs/SPEC.md, CITATION.cff)"
+)
+#: Compression of every data variable written by flexarm.
+COMPRESSION = {"zlib": True, "complevel": 4, "shuffle": True}
+#: Values per chunk of a compressed study variable.
+CHUNK_VALUES = 1 << 16
+
+_SOURCES = {
+    "published": "flexarm.physics.modal.eigenvalues (paper eqs. 13-14, SPEC.md section 3)",
+    "consistent": "flexarm.physics.modal.eigenvalues (paper eqs. 13-14, SPEC.md section 3)",
+    "continuum": "flexarm.physics.continuum.eigenvalues (standard continuum arm)",
+}
 
 PARAMETER_LONG_NAMES = {
     "alpha_m1": "joint mass ratio m1/(rho1 A1 L1)",
@@ -36,68 +87,102 @@ _CONSTANTS = {
 }
 
 
-def write_netcdf(ds, path):
-    """Write ``ds`` to ``path`` atomically (:func:`flexarm.regression.files.replacing`)."""
+def cf_attributes(title, history, models=(), **extra):
+    """CF global attributes of a flexarm file, then ``extra``.
+
+    ``source`` names flexarm's version and the function behind each model; ``history``
+    lists the steps that made the file, with no time stamp.
+    """
+    models = [str(m) for m in models]
+    source = f"flexarm {flexarm.__version__}"
+    if models:
+        source += ": " + "; ".join(f"{m}: {_SOURCES.get(m, m)}" for m in models)
+    attrs = {
+        "Conventions": CONVENTIONS,
+        "title": title,
+        "history": history,
+        "source": source,
+        "references": REFERENCES,
+    }
+    attrs.update(extra)
+    return attrs
+
+
+def _encoding(ds):
+    """zlib for every numeric data variable with dimensions (coordinates stay plain)."""
+    return {
+        name: dict(COMPRESSION)
+        for name, var in ds.data_vars.items()
+        if var.ndim and var.dtype.kind in "fiub"
+    }
+
+
+def write_netcdf(ds, path, *, compress=True):
+    """Write ``ds`` to ``path`` atomically (:func:`flexarm.regression.files.replacing`);
+    numeric data variables zlib-compressed unless ``compress=False``."""
     with replacing(path) as tmp:
-        ds.to_netcdf(tmp, engine="netcdf4")
+        ds.to_netcdf(tmp, engine="netcdf4", encoding=_encoding(ds) if compress else None)
 
 
-def eigen_dataset(grid, *, model, n_modes, start=0, study="", varies=()):
-    """Solve one chunk of a grid and return it as a Dataset.
+#: Points solved per call of the solver inside a job (progress is logged after each).
+SOLVE_BLOCK = 2000
+
+
+def chunk_dataset(grid: Grid, start, stop, *, model, n_modes, study="", log=None):
+    """Solve the points ``start <= i < stop`` of a study's grid (C order) for one model.
 
     Parameters
     ----------
-    grid : dict
-        Parameter name -> 1-D array over the chunk's points (all five parameters).
+    grid : flexarm.studies.grid.Grid
+        The study's grid.
+    start, stop : int
+        The chunk's range of point numbers.
     model : str
-        ``"published"`` or ``"consistent"``.
+        One of :data:`flexarm.physics.eigen.ALL_MODELS`.
     n_modes : int
         Number of roots per point.
-    start : int
-        Global index of the chunk's first point (the ``point`` coordinate).
-    study, varies : str, sequence of str
-        Recorded as attributes.
+    study : str
+        Recorded as an attribute.
+    log : callable, optional
+        Called with a progress line after every block of :data:`SOLVE_BLOCK` points.
 
     Returns
     -------
     xarray.Dataset
-        Dimensions ``point`` and ``mode``; ``beta_bar`` and the mode constants
-        ``B2, C1, C2, C3`` as variables; the five parameters as coordinates on ``point``.
+        Dimensions ``point`` (the global point numbers) and ``mode``; ``beta_bar`` and the
+        mode constants ``B2, C1, C2, C3`` (NaN for the continuum model, whose shapes are
+        not the paper's); the five parameters as coordinates on ``point``.
     """
-    p = {k: np.asarray(grid[k], dtype=float) for k in modal.PARAMETERS}
-    beta = eigen.eigenvalues(**p, model=model, n_modes=n_modes)
-    if model == "continuum":       # its mode shapes are not the paper's: no constants
-        const = np.full(beta.shape + (4,), np.nan)
-    else:
-        const = modal.mode_constants(beta, *(p[k][:, None] for k in modal.PARAMETERS),
-                                     model=model)
-    n = beta.shape[0]
+    p = grid.parameters(start, stop)
+    n = stop - start
+    beta = np.empty((n, n_modes))
+    const = np.full((n, n_modes, 4), np.nan)
+    t0 = time.monotonic()
+    for a in range(0, n, SOLVE_BLOCK):
+        b = min(a + SOLVE_BLOCK, n)
+        q = {k: v[a:b] for k, v in p.items()}
+        beta[a:b] = eigen.eigenvalues(**q, model=model, n_modes=n_modes)
+        if model != "continuum":
+            const[a:b] = modal.mode_constants(
+                beta[a:b], *(q[k][:, None] for k in modal.PARAMETERS), model=model
+            )
+        if log is not None and n > SOLVE_BLOCK:
+            log(f"solved {b:,}/{n:,} points ({100 * b / n:.0f} %), "
+                f"{time.monotonic() - t0:.1f} s")
     coords = {
-        "point": ("point", np.arange(start, start + n), {"long_name": "grid point index",
-                                                        "units": "1"}),
-        "mode": ("mode", np.arange(1, n_modes + 1), {"long_name": "mode number", "units": "1"}),
+        "point": ("point", np.arange(start, stop),
+                  {"long_name": "grid point number (C order over the study's dimensions)",
+                   "units": "1"}),
+        "mode": ("mode", np.arange(1, n_modes + 1), _MODE_ATTRS),
     }
     for k in modal.PARAMETERS:
         coords[k] = ("point", p[k], {"long_name": PARAMETER_LONG_NAMES[k], "units": "1"})
-    data = {
-        "beta_bar": (("point", "mode"), beta,
-                     {"long_name": "nondimensional eigenfrequency parameter beta L1",
-                      "units": "1"}),
-    }
+    data = {"beta_bar": (("point", "mode"), beta, _BETA_ATTRS)}
     for i, (name, long_name) in enumerate(_CONSTANTS.items()):
         data[name] = (("point", "mode"), const[..., i], {"long_name": long_name, "units": "1"})
-    attrs = {
-        "model": model,
-        "study": study,
-        "varies": " ".join(varies),
-        "flexarm_version": flexarm.__version__,
-        "source": ("flexarm.physics.continuum.eigenvalues (standard continuum arm)"
-                   if model == "continuum"
-                   else "flexarm.physics.modal.eigenvalues (paper eqs. 13-14, SPEC.md section 3)"),
-    }
-    for k in modal.PARAMETERS:
-        if k not in varies:
-            attrs[f"fixed_{k}"] = float(p[k][0]) if n else float("nan")
+    attrs = cf_attributes(f"{study}: points {start} to {stop - 1}, {model} model",
+                          "flexarm solve_chunk", [model], model=model, study=study,
+                          grid_hash=grid.spec_hash(), flexarm_version=flexarm.__version__)
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 
@@ -125,20 +210,177 @@ def open_dataset(path):
                            f"--forcerun {path}")
 
 
-def merge_chunks(paths):
-    """Merge chunk files of one study (any models) into one Dataset with a ``model`` dim."""
-    by_model = {}
-    for path in paths:
-        ds = open_dataset(path)
-        by_model.setdefault(ds.attrs["model"], []).append(ds)
-    parts = []
-    for model in sorted(by_model, key=eigen.ALL_MODELS.index):
-        chunks = sorted(by_model[model], key=lambda d: int(d.point[0]))
-        ds = xr.concat(chunks, dim="point", data_vars="all", coords="different",
-                       compat="equals", join="outer", combine_attrs="drop_conflicts")
-        ds.attrs.pop("model", None)
-        parts.append(ds.expand_dims(model=[model]))
-    out = xr.concat(parts, dim="model", data_vars="all", coords="minimal", compat="equals",
-                    join="exact", combine_attrs="drop_conflicts")
-    out["model"].attrs.update(long_name="model variant (SPEC section 3)", units="1")
-    return out
+_MODE_ATTRS = {"long_name": "mode number", "units": "1"}
+_BETA_ATTRS = {"long_name": "nondimensional eigenfrequency parameter beta L1", "units": "1"}
+_VARIABLES = {"beta_bar": _BETA_ATTRS} | {
+    name: {"long_name": long_name, "units": "1"} for name, long_name in _CONSTANTS.items()
+}
+
+
+def _open_chunk(path):
+    """A chunk file opened with netCDF4; a damaged one raises :class:`DamagedFileError`."""
+    why = damage(path) if Path(path).is_file() else None
+    if why is None:
+        try:
+            return netCDF4.Dataset(path)
+        except FileNotFoundError:
+            raise
+        except (OSError, ValueError, RuntimeError, KeyError) as err:
+            why = " ".join(str(err).split())
+    raise DamagedFileError(f"{path} is damaged ({why}); rebuild it with: snakemake --cores 2 "
+                           f"--forcerun {path}")
+
+
+def _chunk_shape(shape, target=CHUNK_VALUES):
+    """Chunk sizes for (model, *grid, mode): one model, every mode, a block of the grid's
+    trailing dimensions of about ``target / n_modes`` points."""
+    left = max(1, target // max(1, shape[-1]))
+    grid = []
+    for n in reversed(shape[1:-1]):
+        c = max(1, min(n, left))
+        grid.append(c)
+        left = max(1, left // c)
+    return (1, *reversed(grid), shape[-1])
+
+
+def merge_study(chunks, grid: Grid, out_path, *, study, title="", log=None):
+    """Stream the chunk files of one study into its parameter-indexed file.
+
+    Parameters
+    ----------
+    chunks : dict
+        Model name -> chunk files (:func:`chunk_dataset`), in any order; together they
+        must cover every point of ``grid`` once per model.
+    grid : flexarm.studies.grid.Grid
+        The study's grid (dimensions, coordinates, fixed parameters).
+    out_path : path
+        The study file, replaced atomically.
+    study, title : str
+        The study's name and title (attributes).
+    log : callable, optional
+        Called with a progress line every few seconds.
+
+    Returns
+    -------
+    pathlib.Path
+        ``out_path``.
+    """
+    models = sorted(chunks, key=lambda m: eigen.ALL_MODELS.index(m))
+    with _open_chunk(next(iter(chunks.values()))[0]) as first:
+        n_modes = len(first.dimensions["mode"])
+    shape = (len(models), *grid.shape, n_modes)
+    out_path = Path(out_path)
+    history = f"flexarm solve_chunk ({len(next(iter(chunks.values())))} chunks per model), " \
+        "flexarm merge_study"
+    attrs = cf_attributes(title or study, history, models, study=study,
+                          grid_hash=grid.spec_hash(), flexarm_version=flexarm.__version__)
+    with replacing(out_path) as tmp:
+        with netCDF4.Dataset(tmp, "w", format="NETCDF4") as nc:
+            nc.setncatts(attrs)
+            nc.createDimension("model", len(models))
+            for d, n in zip(grid.dims, grid.shape, strict=True):
+                nc.createDimension(d, n)
+            nc.createDimension("mode", n_modes)
+            var = nc.createVariable("model", str, ("model",))
+            var.setncatts({"long_name": "model variant (SPEC section 3)", "units": "1"})
+            for i, m in enumerate(models):
+                var[i] = m
+            for p, d in grid.coords.items():
+                var = nc.createVariable(p, "f8", (d,))
+                var.setncatts({"long_name": PARAMETER_LONG_NAMES[p], "units": "1"})
+                var[:] = grid.axis(d)
+            var = nc.createVariable("mode", "i8", ("mode",))
+            var.setncatts(_MODE_ATTRS)
+            var[:] = np.arange(1, n_modes + 1)
+            for p, value in grid.fixed.items():
+                var = nc.createVariable(p, "f8", ())
+                var.setncatts({"long_name": PARAMETER_LONG_NAMES[p] + " (fixed)", "units": "1"})
+                var.assignValue(value)
+            extra = [p for p, d in grid.coords.items() if p != d] + list(grid.fixed)
+            out = {}
+            for name, vattrs in _VARIABLES.items():
+                var = nc.createVariable(name, "f8", ("model", *grid.dims, "mode"),
+                                        fill_value=np.nan, chunksizes=_chunk_shape(shape),
+                                        **COMPRESSION)
+                var.set_var_chunk_cache(size=64 << 20)
+                var.setncatts(vattrs)
+                if extra:
+                    var.coordinates = " ".join(extra)
+                out[name] = var
+            _stream(chunks, models, grid, n_modes, out, log)
+    return out_path
+
+
+def _stream(chunks, models, grid, n_modes, out, log):
+    total, done = grid.size * len(models), 0
+    t0 = last = time.monotonic()
+    for m, model in enumerate(models):
+        covered = np.zeros(grid.size, dtype=bool) if grid.size <= 10**8 else None
+        for path in chunks[model]:
+            with _open_chunk(path) as ch:
+                ch.set_auto_mask(False)
+                if ch.getncattr("grid_hash") != grid.spec_hash() or ch.model != model:
+                    raise ValueError(f"{path}: a chunk of another grid or model "
+                                     f"({ch.model}, grid {ch.getncattr('grid_hash')})")
+                points = ch["point"][:]
+                start, stop = int(points[0]), int(points[-1]) + 1
+                if stop - start != len(points) or len(ch.dimensions["mode"]) != n_modes:
+                    raise ValueError(f"{path}: its points are not one range of the grid")
+                data = {name: ch[name][:] for name in out}
+            for offset, block in grid.slabs(start, stop):
+                bshape = tuple(s.stop - s.start for s in block)
+                n = math.prod(bshape)
+                for name, var in out.items():
+                    var[(m, *block, slice(None))] = \
+                        data[name][offset:offset + n].reshape(bshape + (n_modes,))
+            if covered is not None:
+                if covered[start:stop].any():
+                    raise ValueError(f"{path}: points {start} to {stop - 1} given twice")
+                covered[start:stop] = True
+            done += stop - start
+            if log is not None and time.monotonic() - last > 5:
+                last = time.monotonic()
+                log(f"merged {done:,}/{total:,} points ({100 * done / total:.0f} %), "
+                    f"{last - t0:.0f} s")
+        if covered is not None and not covered.all():
+            missing = int(np.argmin(covered))
+            raise ValueError(f"the chunks of model {model} do not cover point {missing}")
+
+
+def open_study(path):
+    """Open a study file lazily (``cache=False``: reading a block does not keep it); a
+    damaged file raises :class:`DamagedFileError` naming it and the command that rebuilds
+    it."""
+    why = damage(path) if Path(path).is_file() else None
+    if why is None:
+        try:
+            return xr.open_dataset(path, cache=False)
+        except FileNotFoundError:
+            raise
+        except (OSError, ValueError, RuntimeError, KeyError) as err:
+            why = " ".join(str(err).split())
+    raise DamagedFileError(f"{path} is damaged ({why}); rebuild it with: snakemake --cores 2 "
+                           f"--forcerun {path}")
+
+
+def solve_study(study, *, models=None, n_modes=None, name="study", points_per_job=None):
+    """Solve a (checked) study config entry in memory, through the same chunk and merge
+    steps as the workflow; returns the loaded study Dataset (for small grids and tests)."""
+    from flexarm.studies.grid import chunk_bounds, grid_of
+
+    grid = grid_of(study)
+    models = list(models or study.get("models", ["published"]))
+    n_modes = n_modes or study.get("n_modes", 6)
+    per = points_per_job or max(1, grid.size)
+    with tempfile.TemporaryDirectory(prefix="flexarm-study-") as tmp:
+        chunks = {}
+        for model in models:
+            for i, (a, b) in enumerate(chunk_bounds(grid.size, per)):
+                path = Path(tmp) / f"{model}-{i:04d}.nc"
+                write_netcdf(chunk_dataset(grid, a, b, model=model, n_modes=n_modes,
+                                           study=name), path)
+                chunks.setdefault(model, []).append(path)
+        merge_study(chunks, grid, Path(tmp) / "study.nc", study=name,
+                    title=study.get("title", "") or name)
+        with xr.open_dataset(Path(tmp) / "study.nc") as ds:
+            return ds.load()

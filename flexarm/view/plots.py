@@ -11,6 +11,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from flexarm.regression.files import replacing
+from flexarm.view.maps import grid_dims, plot_maps
 from flexarm.view.mathtext import label as _axis_label
 
 __all__ = ["plot_continuum", "plot_mode_shapes", "plot_static", "plot_study", "save_svg"]
@@ -34,13 +35,31 @@ def save_svg(fig, out_path):
         plt.close(fig)
 
 
+#: Points drawn per curve: a longer grid is drawn at every k-th value (the NetCDF has all).
+MAX_CURVE_POINTS = 4000
+
+
+def _stride(n, most=MAX_CURVE_POINTS):
+    return max(1, -(-n // most))
+
+
 def plot_study(ds, study_cfg, out_path, cmp=None):
     """beta_bar_n against the varied parameter: the paper's variants, printed markers.
 
     The legend sits above the axes and each mode is labelled at the right end of its
-    curve, so no key covers a curve.
+    curve, so no key covers a curve.  A study of two or more axes is drawn as heat maps
+    instead (:func:`flexarm.view.maps.plot_maps`).  A grid longer than
+    :data:`MAX_CURVE_POINTS` is drawn at every k-th point.
     """
-    x = ds[study_cfg["vary"][0]].values
+    dims = grid_dims(ds)
+    if len(dims) > 1:
+        plot_maps(ds, study_cfg, out_path, save_svg)
+        return
+    dim = dims[0]
+    names = study_cfg.get("vary") or [dim]
+    k = _stride(ds.sizes[dim])
+    ds = ds.isel({dim: slice(None, None, k)}) if k > 1 else ds
+    x = ds[dim].values
     order = np.argsort(x)
     fig, ax = plt.subplots(figsize=(6.4, 4.2), layout="constrained")
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
@@ -50,7 +69,7 @@ def plot_study(ds, study_cfg, out_path, cmp=None):
     for m in ds.model.values:
         if str(m) not in styles:
             continue
-        beta = ds.beta_bar.sel(model=m).values
+        beta = ds.beta_bar.sel(model=m).transpose(dim, "mode").values
         for n in range(beta.shape[1]):
             ax.plot(x[order], beta[order, n], styles[str(m)], color=colors[n % len(colors)],
                     lw=1.3, marker="." if len(x) < 30 else None, ms=4)
@@ -58,13 +77,14 @@ def plot_study(ds, study_cfg, out_path, cmp=None):
                 handles.append(plt.Line2D([], [], ls=styles[str(m)], color="0.2", lw=1.3,
                                           label=f"{m} variant"))
     if cmp is not None:
-        ax.plot(np.repeat(cmp.compared_at.values, cmp.sizes["mode"]), cmp.printed.values.ravel(),
+        tdim = next(d for d in cmp["printed"].dims if d != "mode")
+        ax.plot(np.repeat(cmp[tdim].values, cmp.sizes["mode"]), cmp.printed.values.ravel(),
                 "o", mfc="none", mec="k", ms=6)
         handles.append(plt.Line2D([], [], ls="none", marker="o", mfc="none", mec="k", ms=6,
                                   label="printed"))
     ax.margins(x=0.06)
     if "published" in [str(m) for m in ds.model.values]:
-        last = ds.beta_bar.sel(model="published").values[order[-1]]
+        last = ds.beta_bar.sel(model="published").transpose(dim, "mode").values[order[-1]]
         lo, hi = ax.get_ylim()
         gap = 0.05 * (hi - lo)                    # labels at least ~one line apart
         ys = np.array(last, dtype=float)
@@ -78,7 +98,7 @@ def plot_study(ds, study_cfg, out_path, cmp=None):
                         xycoords=("axes fraction", "data"), textcoords="offset points",
                         va="center", fontsize=9, color=colors[n % len(colors)],
                         annotation_clip=False)
-    ax.set_xlabel(_axis_label(study_cfg["vary"]))
+    ax.set_xlabel(_axis_label(names) + (f" (every {k}th point drawn)" if k > 1 else ""))
     ax.set_ylabel(r"$\bar{\beta}_n = \beta L_1$ [-]")
     ax.grid(alpha=0.3)
     ax.legend(handles=handles, fontsize=8.5, loc="lower center", bbox_to_anchor=(0.5, 1.0),
@@ -183,9 +203,10 @@ def plot_continuum(datasets, out_path):
             ax.axis("off")
             continue
         title, varies, ds = datasets[k]
-        x = ds[varies[0]].values
+        step = _stride(ds.sizes[varies[0]])
+        x = ds[varies[0]].values[::step]
         order = np.argsort(x)
-        rel = ds.relative_difference.values
+        rel = ds.relative_difference.transpose(varies[0], "mode").values[::step]
         n_modes = max(n_modes, rel.shape[1])
         for m in range(rel.shape[1]):
             ax.plot(x[order], 100 * rel[order, m], "-", marker="." if len(x) < 30 else None,

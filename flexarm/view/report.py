@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import datetime
 import importlib.metadata
+import math
 import os
 import platform
 import socket
@@ -19,6 +20,7 @@ import numpy as np
 
 import flexarm
 from flexarm.regression.files import atomic_write
+from flexarm.studies.compare import table_dim
 from flexarm.view.mathtext import math_html, symbol_html, text_html
 
 __all__ = [
@@ -99,28 +101,52 @@ def _shown_rows(n, keep, max_rows):
     return sorted(sample | set(keep))
 
 
-def study_context(name, study_cfg, ds, cmp=None, figure=None, max_rows=None):
-    """Template context of one study: rows grouped per grid value.
+def _grid_dims(ds):
+    return [str(d) for d in ds["beta_bar"].dims if d not in ("model", "mode")]
 
-    Each grid point gives a group of lines: the computed beta_bar of each model, and, where
-    a printed row is compared with this point, the printed values and the signed
-    differences (marked beyond tolerance).
+
+def _varies(study_cfg, dims):
+    """Display of what a study varies: "α_m1 = α_m2" (set together) or "χ × α_m2" (axes)."""
+    if study_cfg.get("axes"):
+        return " × ".join(symbol(p) for p in dims)
+    return " = ".join(symbol(p) for p in study_cfg.get("vary") or dims)
+
+
+def _point_label(ds, dims, index):
+    if len(dims) == 1:
+        return f"{float(ds[dims[0]].values[index[0]]):g}"
+    return ", ".join(f"{symbol(d)} = {float(ds[d].values[i]):g}"
+                     for d, i in zip(dims, index, strict=True))
+
+
+def study_context(name, study_cfg, ds, cmp=None, figure=None, max_rows=None):
+    """Template context of one study: rows grouped per grid point.
+
+    Each grid point shown gives a group of lines: the computed beta_bar of each model, and,
+    where a printed row is compared with this point, the printed values and the signed
+    differences (marked beyond tolerance).  A grid of more than ``max_rows`` points is
+    shown evenly sampled (in C order over its dimensions; rows compared with the print
+    always shown); only the points shown are read from ``ds``.
     """
-    varies = study_cfg["vary"]
-    values = ds[varies[0]].values
+    dims = _grid_dims(ds)
+    shape = [ds.sizes[d] for d in dims]
+    npoints = math.prod(shape)
     models = [str(m) for m in ds.model.values]
     n_modes = ds.sizes["mode"]
-    printed_at = {}
+    printed_at, keep = {}, []
     if cmp is not None:
-        for i in range(cmp.sizes["row"]):
-            printed_at.setdefault(float(cmp.compared_at[i]), []).append(i)
-    keep = [j for j, v in enumerate(values) if float(v) in printed_at]
-    shown = _shown_rows(len(values), keep, max_rows or len(values))
+        tdim = table_dim(cmp)
+        for i in range(cmp.sizes[tdim]):
+            printed_at.setdefault(float(cmp[tdim][i]), []).append(i)
+        values = ds[dims[0]].values
+        keep = np.nonzero(np.isin(values, list(printed_at)))[0].tolist()
+    shown = _shown_rows(npoints, keep, max_rows or npoints)
     groups = []
     for j in shown:
-        v = values[j]
+        index = np.unravel_index(j, shape)
+        at = dict(zip(dims, (int(i) for i in index), strict=True))
+        rows = printed_at.get(float(ds[dims[0]].values[index[0]]), []) if cmp is not None else []
         lines = []
-        rows = printed_at.get(float(v), [])
         for i in rows:
             lab = float(cmp.printed_label[i])
             note = str(cmp.erratum.values[i])
@@ -130,7 +156,7 @@ def study_context(name, study_cfg, ds, cmp=None, figure=None, max_rows=None):
                           "cells": [{"text": _fmt(x, 4), "miss": False}
                                     for x in cmp.printed.values[i]]})
         for m in [m for m in models if m != "continuum"]:      # continuum: own section
-            beta = ds.beta_bar.sel(model=m).values[j]
+            beta = ds.beta_bar.sel(model=m).isel(at).values
             lines.append({"kind": f"computed {m}", "label": m,
                           "cells": [{"text": _fmt(x), "miss": False} for x in beta]})
             for i in rows:
@@ -139,7 +165,7 @@ def study_context(name, study_cfg, ds, cmp=None, figure=None, max_rows=None):
                 lines.append({"kind": f"diff {m}", "label": f"Δ {m} ×10⁴",
                               "cells": [{"text": _fmt_diff(x), "miss": not bool(k)}
                                         for x, k in zip(d, ok, strict=True)]})
-        groups.append({"value": f"{v:g}", "lines": lines})
+        groups.append({"value": _point_label(ds, dims, index), "lines": lines})
     counts = {}
     if cmp is not None:
         for m in models:
@@ -151,14 +177,16 @@ def study_context(name, study_cfg, ds, cmp=None, figure=None, max_rows=None):
         "title": study_cfg["title"] or name,
         "caption": text_html(study_cfg["caption"]),
         "correction": text_html(study_cfg.get("correction")),
-        "varies": " = ".join(symbol(p) for p in varies),
+        "varies": _varies(study_cfg, dims),
         "fixed": ", ".join(f"{symbol(p)} = {v:g}" for p, v in study_cfg["fixed"].items()),
         "n_modes": n_modes,
         "groups": groups,
         "models": models,
         "counts": counts,
         "figure": figure,
-        "npoints": len(values),
+        "maps": len(dims) > 1,
+        "shape": " × ".join(f"{n:,}" for n in shape),
+        "npoints": npoints,
         "nshown": len(shown),
         "published": study_cfg["published"],
     }
@@ -277,25 +305,33 @@ def shapes_context(name, cfg, ds, figure):
             "rows": rows, "n_modes": ds.sizes["mode"], "single": ds.sizes["curve"] == 1}
 
 
-def continuum_context(items, figure):
+def continuum_context(items, figure, max_rows=None):
     """Paper model vs continuum model: per-study tables and a statement from the numbers.
 
     ``items`` is a list of (study id, title, varies, dataset from
-    :func:`flexarm.studies.figures.continuum_difference`).
+    :func:`flexarm.studies.figures.continuum_difference`).  The statement covers every
+    grid point; a table shows at most ``max_rows`` points, evenly sampled.
     """
     studies, allrel = [], []
     for sid, title, varies, ds in items:
-        x = ds[varies[0]].values
-        rel = ds.relative_difference.values
+        dims = [str(d) for d in ds.relative_difference.dims if d != "mode"]
+        shape = [ds.sizes[d] for d in dims]
+        n_modes = ds.sizes["mode"]
+        rel = ds.relative_difference.transpose(*dims, "mode").values.reshape(-1, n_modes)
         allrel.append(rel)
-        rows = [{"value": f"{x[j]:g}",
-                 "cells": [{"paper": f"{ds.paper.values[j, m]:.4f}",
-                            "continuum": f"{ds.continuum.values[j, m]:.4f}",
-                            "rel": _pct(rel[j, m])} for m in range(rel.shape[1])]}
-                for j in range(len(x))]
+        shown = _shown_rows(len(rel), [], max_rows or len(rel))
+        rows = []
+        for j in shown:
+            at = dict(zip(dims, (int(i) for i in np.unravel_index(j, shape)), strict=True))
+            paper = ds.paper.isel(at).values
+            cont = ds.continuum.isel(at).values
+            rows.append({"value": _point_label(ds, dims, list(at.values())),
+                         "cells": [{"paper": f"{paper[m]:.4f}", "continuum": f"{cont[m]:.4f}",
+                                    "rel": _pct(rel[j, m])} for m in range(n_modes)]})
         studies.append({"id": sid, "title": title,
-                        "varies": " = ".join(symbol(p) for p in varies), "rows": rows,
-                        "n_modes": rel.shape[1]})
+                        "varies": " = ".join(symbol(p) for p in varies) if len(dims) == 1
+                        else " × ".join(symbol(p) for p in dims), "rows": rows,
+                        "n_modes": n_modes, "npoints": len(rel), "nshown": len(shown)})
     statement = []
     if allrel:
         n = min(r.shape[1] for r in allrel)

@@ -35,9 +35,9 @@ config:
   - {id: points-per-job-whole-float, path: [points_per_job], value: 250.0, outcome: ok,
      expect: {path: [points_per_job], value: 250}}
   - {id: points-per-job-fraction, path: [points_per_job], value: 2.5, outcome: error,
-     match: 'config\.points_per_job: value 2\.5 is not allowed; allowed: a value of type integer'}
+     match: 'config\.points_per_job: value 2\.5 is not allowed; allowed: a whole number >= 1, or auto'}
   - {id: points-per-job-zero, path: [points_per_job], value: 0, outcome: error,
-     match: 'config\.points_per_job: value 0 is not allowed; allowed: a value >= 1'}
+     match: 'config\.points_per_job: value 0 is not allowed; allowed: a whole number >= 1, or auto'}
   - {id: max-table-rows-zero, path: [max_table_rows], value: 0, outcome: error,
      match: 'config\.max_table_rows: value 0 is not allowed'}
   - {id: unknown-top-key, path: [tolerence], value: 1.0e-4, outcome: error,

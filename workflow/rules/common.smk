@@ -23,6 +23,7 @@ if workflow.exec_mode == ExecMode.DEFAULT:
         print(f"flexarm: {_line}", file=sys.stderr)
 
 try:
+    fxconfig.check_unique_keys(workflow.configfiles)  # YAML keeps the last of a repeated key
     _schema = fxconfig.load_schema(workflow.source_path("../schemas/config.schema.yaml"))
     _checked = fxconfig.check(config, _schema)
     fxconfig.load_data_file(_checked, "errata", load_errata)  # exists and parses
@@ -39,21 +40,26 @@ CONFIG_HASH = fxconfig.config_hash(CFG)
 STUDIES = list(CFG["studies"])  # config order: the report follows it
 
 
-def chunk_ids(study):
-    return range(len(fxconfig.chunks(CFG, study)))
+CHUNKS = {s: fxconfig.chunks(CFG, s) for s in STUDIES}  # from the grids' sizes alone
+
+
+def grid_spec(study):
+    """The description of a study's grid (axes, or vary + values, and fixed): what a job
+    needs to compute its points; editing it reruns only that study's jobs."""
+    s = CFG["studies"][study]
+    keys = ("axes", "fixed") if s.get("axes") else ("vary", "values", "fixed")
+    return {k: s[k] for k in keys}
 
 
 def chunk_params(wildcards):
-    """The points of one chunk (all five parameters), so that editing one study's grid
-    reruns only that study's jobs."""
-    study = CFG["studies"][wildcards.study]
-    start, stop = fxconfig.chunks(CFG, wildcards.study)[int(wildcards.chunk)]
-    grid = fxconfig.study_grid(study)
+    """One chunk: its range of point numbers and the study's grid description, never the
+    grid's values (planning costs the same for any grid size)."""
+    start, stop = CHUNKS[wildcards.study][int(wildcards.chunk)]
     return {
         "start": start,
-        "grid": {k: [float(x) for x in v[start:stop]] for k, v in grid.items()},
-        "n_modes": study["n_modes"],
-        "varies": study["vary"],
+        "stop": stop,
+        "grid": grid_spec(wildcards.study),
+        "n_modes": CFG["studies"][wildcards.study]["n_modes"],
     }
 
 
@@ -62,7 +68,7 @@ def study_chunks(wildcards):
     return [
         f"results/chunks/{wildcards.study}/{model}/{i:04d}.nc"
         for model in study["models"]
-        for i in chunk_ids(wildcards.study)
+        for i in range(len(CHUNKS[wildcards.study]))
     ]
 
 
@@ -113,8 +119,12 @@ def study_mem_mb(wildcards, attempt):
 
 # --- figures -----------------------------------------------------------------------------
 SHAPE_FIGURES = list(CFG["mode_shapes"])
+# the line plot of paper vs continuum: one-axis studies (maps show the others)
 CONTINUUM_STUDIES = [
-    s for s in STUDIES if {"published", "continuum"} <= set(CFG["studies"][s]["models"])
+    s
+    for s in STUDIES
+    if {"published", "continuum"} <= set(CFG["studies"][s]["models"])
+    and not CFG["studies"][s].get("axes")
 ]
 
 

@@ -11,7 +11,7 @@ rule solve_chunk:
         "results/benchmarks/solve_chunk/{study}/{model}/{chunk}.tsv"
     wildcard_constraints:
         model="published|consistent|continuum",
-        chunk=r"\d{4}",
+        chunk=r"\d+",
     group:
         "solve"
     threads: 1
@@ -42,6 +42,8 @@ rule merge_study:
         runtime=1,  # 0.7 CPU s for the paper's studies
     params:
         code=CODE_HASH,
+        grid=lambda w: grid_spec(w.study),
+        title=lambda w: CFG["studies"][w.study]["title"] or w.study,
     script:
         "../scripts/merge_study.py"
 

@@ -18,6 +18,8 @@ rule plot_study:
         ),
     log:
         "logs/plot_study/{study}.log",
+    benchmark:
+        "results/benchmarks/plot_study/{study}.tsv"
     params:
         code=VIEW_HASH,
         study=lambda w: CFG["studies"][w.study],
@@ -65,6 +67,8 @@ rule report:
         summary="results/report/summary.json",
     log:
         "logs/report.log",
+    benchmark:
+        "results/benchmarks/report.tsv"
     params:
         code=VIEW_HASH,
         cfg=CFG,

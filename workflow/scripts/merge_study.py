@@ -1,10 +1,19 @@
-"""Merge the chunks of one study (all model variants) into one dataset (Snakemake script)."""
+"""Merge the chunks of one study (all models) into its parameter-indexed dataset, streaming
+chunk by chunk (Snakemake script)."""
 
-from flexarm.studies.io import merge_chunks, write_netcdf
+from pathlib import Path
+
+from flexarm.studies.grid import grid_of
+from flexarm.studies.io import merge_study
 from flexarm.studies.workflow import logged
 
 with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
-    ds = merge_chunks(snakemake.input)  # noqa: F821
-    ds.attrs["study"] = snakemake.wildcards.study  # noqa: F821
-    write_netcdf(ds, snakemake.output[0])  # noqa: F821
-    log(f"merged {len(snakemake.input)} chunks -> {dict(ds.sizes)}")  # noqa: F821
+    sm = snakemake  # noqa: F821
+    chunks = {}
+    for path in sm.input:  # results/chunks/{study}/{model}/{chunk}.nc
+        chunks.setdefault(Path(path).parent.name, []).append(path)
+    grid = grid_of(sm.params.grid)
+    merge_study(chunks, grid, sm.output[0], study=sm.wildcards.study, title=sm.params.title,
+                log=log)
+    log(f"merged {len(sm.input)} chunks -> {sm.output[0]} ({', '.join(chunks)} x "
+        f"{' x '.join(f'{d} {n}' for d, n in zip(grid.dims, grid.shape, strict=True))})")

@@ -6,7 +6,7 @@ from pathlib import Path
 from flexarm.regression.files import atomic_write
 from flexarm.studies.compare import load_errata, summary_counts
 from flexarm.studies.figures import continuum_difference
-from flexarm.studies.io import open_dataset
+from flexarm.studies.io import open_dataset, open_study
 from flexarm.studies.shape_trends import shape_trend_table
 from flexarm.studies.workflow import logged
 from flexarm.view.report import (
@@ -36,8 +36,9 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
     cfg = sm.params.cfg
     out = Path(sm.output.index)
     names = list(cfg["studies"])
+    # studies are opened lazily: the report reads the points it shows, never a whole grid
     studies = {
-        n: {"cfg": cfg["studies"][n], "ds": _open(p)}
+        n: {"cfg": cfg["studies"][n], "ds": open_study(p)}
         for n, p in zip(names, sm.input.studies, strict=True)
     }
     comparisons = {Path(p).stem: _open(p) for p in sm.input.tables}
@@ -95,10 +96,11 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
                             rel(sm.input.static_figure))
     static["trace"] = trace("static")
     continuum = continuum_context(
-        [(s, cfg["studies"][s]["title"] or s, cfg["studies"][s]["vary"],
-          continuum_difference(studies[s]["ds"]))
+        [(s, cfg["studies"][s]["title"] or s, cfg["studies"][s].get("vary") or [],
+          continuum_difference(studies[s]["ds"]).load())
          for s in names if {"published", "continuum"} <= set(cfg["studies"][s]["models"])],
-        rel(sm.input.continuum_figure[0]) if sm.input.continuum_figure else None)
+        rel(sm.input.continuum_figure[0]) if sm.input.continuum_figure else None,
+        max_rows=cfg["max_table_rows"])
     continuum["trace"] = trace("continuum")
     orthogonality = normalisation = eq33 = None
     if (ds := optional("orthogonality")) is not None:

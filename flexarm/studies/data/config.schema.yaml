@@ -8,10 +8,36 @@ properties:
   points_per_job:
     description: >-
       Grid points solved by one Snakemake job (a study's grid is split into chunks of this
-      size). A study may override it.
+      size, per model), or auto - ceil(points / 64) and at least 1000, so that a study of
+      any size makes at most 64 jobs per model. A study may override it.
+    oneOf:
+      - type: integer
+        minimum: 1
+      - type: string
+        enum: [auto]
+    default: auto
+  max_points:
+    description: >-
+      Largest grid (points of one study) accepted; a larger grid stops the run before any
+      job, so that a typing slip (num 1e8) cannot start days of work. Raise it on purpose.
     type: integer
     minimum: 1
-    default: 500
+    default: 10000000
+  snapshot_text_cells:
+    description: >-
+      Datasets of the snapshot with at most this many cells are written as text (CSV, one
+      line per cell, reviewed in git); larger ones as compressed NetCDF with a text summary
+      beside it (README, "Snapshots of large studies").
+    type: integer
+    minimum: 0
+    default: 50000
+  diff_max_cells:
+    description: >-
+      Cells listed by the diff against the reference (report, changes.json): at most this
+      many moved cells, the largest first; every dataset is summarised whatever its size.
+    type: integer
+    minimum: 1
+    default: 50
   tolerance:
     description: >-
       Absolute tolerance on beta_bar for calling a printed cell reproduced (Tables 1-2 are
@@ -408,7 +434,7 @@ $defs:
   vary:
     description: >-
       Parameters set together to each grid value (Table 2 varies alpha_m1 and alpha_m2
-      together).
+      together); a study gives either vary + values or axes.
     type: array
     minItems: 1
     uniqueItems: true
@@ -440,13 +466,35 @@ $defs:
         description: Flexural rigidity ratio E2 I2/(E1 I1) [-], > 0.
         type: number
         default: 1.0
+  grid_values:
+    description: >-
+      Grid values: a list, or {start, stop, num} for num evenly spaced values from start to
+      stop inclusive (stored rounded to 12 significant digits, so 0.1 + 2 x 0.1 is 0.3).
+    oneOf:
+      - type: array
+        minItems: 1
+        items:
+          type: number
+      - type: object
+        additionalProperties: false
+        required: [start, stop, num]
+        properties:
+          start:
+            description: First grid value.
+            type: number
+          stop:
+            description: Last grid value.
+            type: number
+          num:
+            description: Number of grid values.
+            type: integer
+            minimum: 1
   parameter:
     type: string
     enum: [alpha_m1, alpha_m2, alpha_M, alpha_L, chi]
   study:
     type: object
     additionalProperties: false
-    required: [vary, values]
     properties:
       title:
         description: Heading of the study's table in the report (default - the study name).
@@ -465,28 +513,40 @@ $defs:
       vary:
         $ref: "#/$defs/vary"
       values:
+        $ref: "#/$defs/grid_values"
+      axes:
         description: >-
-          Grid values of the varied parameters: a list, or {start, stop, num} for num evenly
-          spaced values from start to stop inclusive.
-        oneOf:
-          - type: array
-            minItems: 1
-            items:
+          A product grid instead of vary + values: one axis per parameter, {parameter:
+          values}, each a list or {start, stop, num}; the study's dataset has one dimension
+          per axis, named after the parameter, in this order.
+        type: object
+        minProperties: 1
+        propertyNames:
+          $ref: "#/$defs/parameter"
+        additionalProperties:
+          $ref: "#/$defs/grid_values"
+      contours:
+        description: >-
+          Levels drawn on the study's maps (two or more axes) - each {modes: [m, n], level:
+          r} draws the curve where the frequency ratio Omega_m/Omega_n = r (Omega_n =
+          beta_bar_n^2; the paper's internal resonance is modes [2, 1], level 3).
+        type: array
+        default: []
+        items:
+          type: object
+          additionalProperties: false
+          required: [modes, level]
+          properties:
+            modes:
+              description: The two modes [m, n] of the ratio Omega_m/Omega_n.
+              type: array
+              minItems: 2
+              maxItems: 2
+              items: {type: integer, minimum: 1}
+            level:
+              description: The ratio whose curve is drawn [-].
               type: number
-          - type: object
-            additionalProperties: false
-            required: [start, stop, num]
-            properties:
-              start:
-                description: First grid value.
-                type: number
-              stop:
-                description: Last grid value.
-                type: number
-              num:
-                description: Number of grid values.
-                type: integer
-                minimum: 1
+              exclusiveMinimum: 0
       fixed:
         $ref: "#/$defs/fixed"
       models:
@@ -508,9 +568,14 @@ $defs:
         maximum: 40
         default: 6
       points_per_job:
-        description: Overrides the top-level points_per_job for this study (0 - use the top-level value).
-        type: integer
-        minimum: 0
+        description: >-
+          Overrides the top-level points_per_job for this study (0 - use the top-level
+          value; auto - automatic).
+        oneOf:
+          - type: integer
+            minimum: 0
+          - type: string
+            enum: [auto]
         default: 0
       published:
         description: >-

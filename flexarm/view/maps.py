@@ -1,0 +1,132 @@
+"""Heat maps of a study over two of its axes: beta_bar per mode, frequency-ratio contours,
+and the paper's model against the continuum arm.
+
+A study with two or more grid dimensions is drawn over its first two (the others at their
+middle value, said in the title).  The map is read thinned to at most :data:`MAX_SIDE`
+values per axis (every k-th value), whatever the grid's size, and drawn as a raster inside
+the SVG, so the figure's size does not grow with the grid.  A contour ``{modes: [m, n],
+level: r}`` draws the curve Omega_m / Omega_n = r with Omega_n = beta_bar_n^2 (the
+frequencies are proportional to beta_bar squared, paper eq. 12): ``[2, 1]`` at 3 is the
+paper's 3:1 internal resonance.
+"""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+__all__ = ["MAX_SIDE", "frequency_ratio", "grid_dims", "map_plane", "plot_maps"]
+
+#: Values per axis read and drawn (the map of a 1000 x 1000 grid shows every 5th value).
+MAX_SIDE = 200
+
+_PLAIN = {"alpha_m1": "α_m1", "alpha_m2": "α_m2", "alpha_M": "α_M", "alpha_L": "α_L", "chi": "χ"}
+
+
+def grid_dims(ds):
+    """The grid dimensions of a study dataset (all but ``model`` and ``mode``), in order."""
+    return [str(d) for d in ds["beta_bar"].dims if d not in ("model", "mode")]
+
+
+def map_plane(ds, dims=None, max_side=MAX_SIDE):
+    """The study on its first two grid dimensions, thinned for drawing.
+
+    Returns
+    -------
+    plane : xarray.Dataset
+        ``ds`` at the middle value of every further dimension, every k-th value of the
+        first two (k chosen so that at most ``max_side`` remain).
+    note : str
+        The further dimensions' values and the thinning, for a title ("" when none).
+    """
+    dims = grid_dims(ds) if dims is None else list(dims)
+    sel, notes = {}, []
+    for d in dims[2:]:
+        mid = ds.sizes[d] // 2
+        sel[d] = mid
+        notes.append(f"{_PLAIN.get(d, d)} = {float(ds[d].values[mid]):g}")
+    strides = {d: max(1, -(-ds.sizes[d] // max_side)) for d in dims[:2]}
+    sel.update({d: slice(None, None, k) for d, k in strides.items()})
+    thinned = [f"every {k}th {_PLAIN.get(d, d)}" for d, k in strides.items() if k > 1]
+    return ds.isel(sel), ", ".join(notes + thinned)
+
+
+def frequency_ratio(beta, upper, lower):
+    """Omega_upper / Omega_lower = (beta_bar_upper / beta_bar_lower)^2 (paper eq. 12)."""
+    return (beta.sel(mode=upper, drop=True) / beta.sel(mode=lower, drop=True)) ** 2
+
+
+def _panels(n):
+    ncol = 3 if n > 4 else 2 if n > 1 else 1
+    return ncol, -(-n // ncol)
+
+
+def _contours(ax, x, y, beta, dims, contours):
+    """Draw the contours that the map reaches; return a note for each one it does not."""
+    modes = [int(m) for m in beta.mode.values]
+    missed = []
+    for c in contours:
+        up, lo = c["modes"]
+        if up not in modes or lo not in modes:
+            continue
+        r = frequency_ratio(beta, up, lo).transpose(*dims).values
+        lo_r, hi_r = float(np.nanmin(r)), float(np.nanmax(r))
+        if lo_r < c["level"] < hi_r:
+            cs = ax.contour(x, y, r, levels=[c["level"]], colors="w", linewidths=1.3)
+            ax.clabel(cs, fmt=f"Ω{up}/Ω{lo} = {c['level']:g}", fontsize=6)
+        else:
+            missed.append(f"Ω{up}/Ω{lo} = {c['level']:g} not reached ({lo_r:.3g} to {hi_r:.3g})")
+    return missed
+
+
+def plot_maps(ds, study_cfg, out_path, save, model=None):
+    """beta_bar of each mode over the study's first two axes (one panel per mode, with the
+    configured frequency-ratio contours); then, when the study also holds the continuum
+    model, (paper - continuum) / continuum per mode."""
+    dims = grid_dims(ds)[:2]
+    plane, note = map_plane(ds)
+    models = [str(m) for m in plane.model.values]
+    model = model or next((m for m in models if m != "continuum"), models[0])
+    beta = plane.beta_bar.sel(model=model).load()
+    blocks = [("beta", model)]
+    if "continuum" in models and model != "continuum":
+        blocks.append(("rel", model))
+    modes = [int(m) for m in plane.mode.values]
+    ncol, nrow = _panels(len(modes))
+    fig, axes = plt.subplots(nrow * len(blocks), ncol, squeeze=False,
+                             figsize=(3.4 * ncol, 2.9 * nrow * len(blocks) + 0.7))
+    x, y = plane[dims[1]].values, plane[dims[0]].values
+    contours = study_cfg.get("contours", [])
+    missed = []
+    for b, (kind, m) in enumerate(blocks):
+        if kind == "beta":
+            z_all, label, cmap = beta, "β̄{n} ({m})", "viridis"
+        else:
+            cont = plane.beta_bar.sel(model="continuum").load()
+            z_all, label, cmap = 100 * (beta - cont) / cont, "β̄{n}: {m} vs continuum [%]", "RdBu_r"
+        for k in range(nrow * ncol):
+            ax = axes[b * nrow + k // ncol, k % ncol]
+            if k >= len(modes):
+                ax.axis("off")
+                continue
+            z = z_all.sel(mode=modes[k]).transpose(*dims).values
+            if kind == "rel":
+                lim = float(np.nanmax(np.abs(z))) or 1.0
+                mesh = ax.pcolormesh(x, y, z, shading="auto", cmap=cmap, vmin=-lim, vmax=lim,
+                                     rasterized=True)
+            else:
+                mesh = ax.pcolormesh(x, y, z, shading="auto", cmap=cmap, rasterized=True)
+            fig.colorbar(mesh, ax=ax, shrink=0.85).ax.tick_params(labelsize=6)
+            missed = _contours(ax, x, y, beta, dims, contours)
+            ax.set_title(label.format(n=modes[k], m=m), fontsize=8)
+            ax.set_xlabel(f"{_PLAIN.get(dims[1], dims[1])} [-]", fontsize=7)
+            ax.set_ylabel(f"{_PLAIN.get(dims[0], dims[0])} [-]", fontsize=7)
+            ax.tick_params(labelsize=6)
+    title = study_cfg.get("title") or ""
+    lines = [title + (f" ({note})" if note else "")] + (["; ".join(missed)] if missed else [])
+    fig.suptitle("\n".join(lines), fontsize=9)
+    fig.tight_layout()
+    save(fig, out_path)
