@@ -99,7 +99,7 @@ def test_perturbation_beyond_tolerance_is_caught_and_named(ref, tmp_path, capsys
     assert code == 1
     assert "table1" in out and "beta_1 [alpha_L=1.0, chi=2.0]" in out
     assert f"{old!r} -> {old * (1 + 1e-6)!r}" in out
-    assert "FAIL: 1 moved, 0 added, 0 removed cells in 1 of 2 datasets" in out
+    assert "FAIL: 1 cells moved in 1 of 2 datasets" in out
 
 
 def test_perturbation_inside_tolerance_passes(ref, tmp_path, capsys):
@@ -190,9 +190,12 @@ def test_added_and_removed_datasets(ref, tmp_path, capsys):
     assert by_name["fig3"].status == "added" and by_name["fig3"].added == 8
     assert by_name["table1"].ok
     code, out, _ = run(capsys, ref, new)
-    assert code == 1
-    assert "fig2: REMOVED dataset (only in the reference), 8 cells" in out
-    assert "fig3: ADDED dataset (only in the new snapshot), 8 cells" in out
+    assert code == 0  # only added and removed: summarised, not failed
+    assert "fig2: 0 moved, 0 added, 8 removed" in out
+    assert "  dataset removed (only in the reference), 8 cells" in out
+    assert "  dataset added (only in the new snapshot), 8 cells" in out
+    assert "PASS" in out and "8 cells added and 8 removed in 2 datasets" in out
+    assert run(capsys, ref, new, "--fail-on-added")[0] == 1
 
 
 def test_changed_grid_reports_points_and_compares_common(ref, tmp_path, capsys):
@@ -201,24 +204,22 @@ def test_changed_grid_reports_points_and_compares_common(ref, tmp_path, capsys):
     new = snap(tmp_path / "new", {"table1": ds, "fig2": figure()})
     result = diff_snapshots(ref, new)
     t1 = next(d for d in result.datasets if d.name == "table1")
-    assert t1.grid == {"alpha_L": {"added": [3.0], "removed": [2.0]}}
+    assert t1.grid == {"alpha_L": {"added": {"count": 1, "values": [3.0], "range": [3.0, 3.0]},
+                                   "removed": {"count": 1, "values": [2.0], "range": [2.0, 2.0]}}}
     assert (t1.compared, t1.moved, t1.added, t1.removed) == (8, 1, 4, 4)
     assert t1.moved_cells[0].coords == {"alpha_L": 1.0, "chi": 1.0}
-    assert {c.coords["alpha_L"] for c in t1.added_cells} == {3.0}
-    assert {c.coords["alpha_L"] for c in t1.removed_cells} == {2.0}
     code, out, _ = run(capsys, ref, new)
     assert code == 1
-    assert "grid alpha_L: added 3.0; removed 2.0" in out
-    assert "ADDED   beta_1 [alpha_L=3.0, chi=1.0]" in out
-    assert "REMOVED beta_1 [alpha_L=2.0, chi=1.0]" in out
+    assert "alpha_L: values added 1 (3.0); removed 1 (2.0)" in out
 
 
-def test_grid_added_only_still_fails(ref, tmp_path):
+def test_grid_added_only_passes_unless_asked_to_fail(ref, tmp_path):
     new = snap(tmp_path / "new", {"table1": table(alpha_L=(0.5, 1.0, 2.0, 4.0)), "fig2": figure()})
     result = diff_snapshots(ref, new)
     t1 = next(d for d in result.datasets if d.name == "table1")
-    assert (t1.moved, t1.added, t1.removed, t1.result) == (0, 4, 0, "changed")
-    assert result.exit_code == 1
+    assert (t1.moved, t1.added, t1.removed, t1.result) == (0, 4, 0, "extended")
+    assert result.exit_code == 0 and result.ok
+    assert diff_snapshots(ref, new, fail_on_added=True).exit_code == 1
 
 
 def test_added_and_removed_variables(ref, tmp_path):
@@ -346,9 +347,9 @@ def test_markdown_output(ref, tmp_path, capsys):
     assert "| `table1` | **moved** | 12 | 12 | 0 | 0 | 0 |" in out
     assert "| dataset | variable | coordinates | old | new | difference | tolerance |" in out
     assert "| `table1` | `beta_1` | alpha_L=0.5, chi=1.0 |" in out
-    assert "... 7 more moved cells" in out
-    assert "- `fig2`: dataset **removed** (8 cells)" in out
-    assert "- `fig9`: dataset **added** (8 cells)" in out
+    assert "7 more moved cells are not listed" in out
+    assert "- `fig2`: dataset removed (only in the reference), 8 cells" in out
+    assert "- `fig9`: dataset added (only in the new snapshot), 8 cells" in out
     assert len([line for line in out.splitlines() if line.startswith("| `table1` | `beta")]) == 5
 
 
@@ -384,13 +385,13 @@ def test_json_output_file(ref, tmp_path, capsys):
 
 def test_accept_replaces_the_reference(ref, tmp_path, capsys):
     new = snap(tmp_path / "new", {"table1": table(alpha_L=(0.5, 4.0))}, config_hash="cfg2")
-    assert diff_snapshots(ref, new).exit_code == 1
+    assert diff_snapshots(ref, new, fail_on_added=True).exit_code == 1
     code = main_accept(["--from", str(new), "--to", str(ref)])
     out = capsys.readouterr().out
     assert code == 0
     assert (f"Wrote 2 files into {ref} ({MANIFEST} and 1 dataset files from {new}), replacing "
             f"its previous snapshot") in out
-    assert "Against the previous reference: FAIL" in out
+    assert "Against the previous reference: PASS" in out and "cells added" in out
     assert sorted(p.name for p in ref.iterdir()) == [MANIFEST, "table1.csv"]
     for name in (MANIFEST, "table1.csv"):
         assert (ref / name).read_bytes() == (new / name).read_bytes()
@@ -439,4 +440,4 @@ def test_variable_gaining_a_dimension_is_removed_and_added(tmp_path):
     result = diff_snapshots(snap(tmp_path / "a", {"t": one}), snap(tmp_path / "b", {"t": two}))
     (t,) = result.datasets
     assert (t.compared, t.added, t.removed) == (0, 2, 2)
-    assert t.grid == {"m": {"added": [5], "removed": []}}
+    assert t.dims_changed == {"v": {"reference": ["k"], "new": ["k", "m"]}}

@@ -5,13 +5,19 @@ that moved beyond tolerance (:mod:`flexarm.regression.tolerances`), the cells an
 points that were added or removed, and counts.  ``flexarm accept`` makes a new snapshot
 the reference.
 
+Cells are matched by coordinate values; the output lists at most ``--max-cells`` moved
+cells (the largest differences first) and summarises every dataset (counts, the largest
+difference and where, the coordinate values added or removed), so its size does not grow
+with the grids.
+
 Exit status
 -----------
-0 when every common cell is within tolerance and no dataset, variable or grid point
-was added or removed; 1 when something moved, or was added or removed (a new table or
-grid point is a change of the results to be accepted with ``flexarm accept``); 2 when
-an input is unusable (missing directory, missing or corrupt manifest or file, hash
-mismatch, bad tolerance file), with the reason on stderr.
+0 when every common cell is within tolerance - also when cells, grid values, variables
+or datasets were only added or removed (an extended grid is not a failure: the summary
+says what was added, and ``flexarm accept`` takes it in); 1 when a cell moved beyond
+tolerance, or, with ``--fail-on-added``, when anything was added or removed; 2 when an
+input is unusable (missing directory, missing or corrupt manifest or file, hash mismatch,
+bad tolerance file), with the reason on stderr.
 """
 
 from __future__ import annotations
@@ -24,7 +30,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from flexarm.regression.accept import accept, accept_target
-from flexarm.regression.diff import DiffResult, diff_snapshots
+from flexarm.regression.diff import DEFAULT_MAX_CELLS, DiffResult, diff_snapshots
 from flexarm.regression.files import atomic_write
 from flexarm.regression.render import DEFAULT_MAX_ROWS, format_markdown, format_text
 from flexarm.regression.snapshot import MANIFEST, SnapshotError
@@ -53,8 +59,10 @@ def _nonneg_float(text: str) -> float:
 def _diff_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="flexarm diff",
-        description="Compare two result snapshots cell by cell. Exit status: 0 all within"
-        " tolerance, 1 something moved or was added/removed, 2 unusable input.",
+        description="Compare two result snapshots cell by cell, cells matched by their"
+        " coordinate values. Exit status: 0 all common cells within tolerance (cells only"
+        " added or removed are summarised, not failed), 1 a cell moved (or, with"
+        " --fail-on-added, something was added or removed), 2 unusable input.",
         epilog="Tolerance: |new - old| <= atol + rtol*|old|. By default per dataset/variable"
         " from the new snapshot's manifest (the run's config), else the reference's, else"
         f" atol={DEFAULT_ATOL:g}, rtol={DEFAULT_RTOL:g}. Accept new results with"
@@ -87,12 +95,20 @@ def _diff_parser() -> argparse.ArgumentParser:
         help="output format (default: text)",
     )
     parser.add_argument(
-        "--max-rows",
+        "--max-cells",
         type=int,
-        default=DEFAULT_MAX_ROWS,
+        default=DEFAULT_MAX_CELLS,
         metavar="N",
-        help="cells listed per table before '... N more'"
-        f" (default {DEFAULT_MAX_ROWS}; 0 lists all)",
+        help="moved cells listed (the largest differences first; text, markdown and JSON)"
+        f" (default {DEFAULT_MAX_CELLS}); every dataset is summarised whatever N",
+    )
+    parser.add_argument(
+        "--max-rows", type=int, default=DEFAULT_MAX_ROWS, metavar="N", help=argparse.SUPPRESS
+    )
+    parser.add_argument(
+        "--fail-on-added",
+        action="store_true",
+        help="exit 1 also when cells, grid values, variables or datasets were added or removed",
     )
     parser.add_argument(
         "--json", metavar="FILE", help="also write the full result as JSON (for the report page)"
@@ -121,12 +137,15 @@ class DiffOutcome:
         return data
 
 
-def run_diff(reference, new, *, atol=None, rtol=None, tolerances=None) -> DiffOutcome:
-    """Diff two snapshots as ``flexarm diff`` does: exit code 0 (PASS), 1 (FAIL: moved,
+def run_diff(reference, new, *, atol=None, rtol=None, tolerances=None,
+             max_cells=DEFAULT_MAX_CELLS, fail_on_added=False) -> DiffOutcome:
+    """Diff two snapshots as ``flexarm diff`` does: exit code 0 (PASS: nothing moved; cells
+    only added or removed are summarised), 1 (FAIL: moved, or with ``fail_on_added``
     added or removed) or 2 (FAIL: an input is unusable, e.g. a truncated or edited file
     of the reference, or no reference at all)."""
     try:
-        result = diff_snapshots(reference, new, atol=atol, rtol=rtol, tolerances=tolerances)
+        result = diff_snapshots(reference, new, atol=atol, rtol=rtol, tolerances=tolerances,
+                                max_cells=max_cells, fail_on_added=fail_on_added)
     except (SnapshotError, ValueError) as err:
         return DiffOutcome(2, f"FAIL: cannot compare: {err}", error=str(err))
     return DiffOutcome(result.exit_code, result.summary, result=result)
@@ -156,11 +175,14 @@ def main_diff(argv: list[str] | None = None) -> int:
         return args
     try:
         tolerances = load_tolerances(args.tolerances) if args.tolerances else None
+        if args.max_cells < 1:
+            raise ValueError(f"--max-cells must be >= 1, got {args.max_cells}")
     except (SnapshotError, ValueError) as err:
         print(f"flexarm diff: error: {err}", file=sys.stderr)
         return 2
     outcome = run_diff(args.reference, args.new, atol=args.atol, rtol=args.rtol,
-                       tolerances=tolerances)
+                       tolerances=tolerances, max_cells=args.max_cells,
+                       fail_on_added=args.fail_on_added)
     if outcome.result is None:
         print(f"flexarm diff: error: {outcome.error}", file=sys.stderr)
         return 2

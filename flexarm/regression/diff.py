@@ -1,11 +1,15 @@
-"""Cell-by-cell comparison of two snapshots.
+"""Cell-by-cell comparison of two snapshots, cells matched by their coordinate values.
 
 :func:`diff_snapshots` compares two directories written by
 :func:`flexarm.regression.snapshot.write_snapshot` and returns, per dataset (table or
-figure), the cells that moved beyond tolerance (:mod:`flexarm.regression.tolerances`),
-the cells and grid points that were added or removed, and counts.  The results are
-rendered by :mod:`flexarm.regression.render`; ``flexarm diff`` is
-:mod:`flexarm.regression.cli`.
+figure), counts of the cells compared, within tolerance and moved
+(:mod:`flexarm.regression.tolerances`), the coordinate values added or removed along each
+dimension, the largest difference and where it is, and at most ``max_cells`` moved cells
+(the largest first).  Cells are matched by coordinate *values* (:mod:`flexarm.regression
+.cells`): inserting a grid value adds that point's cells and moves none.  Its size does
+not grow with the grid: the arrays are compared block by block, and only counts, ranges
+and the listed cells are kept.  The results are rendered by
+:mod:`flexarm.regression.render`; ``flexarm diff`` is :mod:`flexarm.regression.cli`.
 """
 
 from __future__ import annotations
@@ -16,16 +20,23 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import netCDF4
+import numpy as np
+
+from flexarm.regression.cells import compare_variable, dataset_arrays, match_coords, table_arrays
 from flexarm.regression.snapshot import (
+    FORMAT_VERSION,
     MANIFEST,
+    VERSION_NOTES,
+    SnapshotBinary,
     SnapshotError,
-    SnapshotTable,
     read_manifest,
     read_snapshot,
 )
-from flexarm.regression.tolerances import compare_values, resolve_tolerance, validate_tolerances
+from flexarm.regression.tolerances import resolve_tolerance, validate_tolerances
 
 __all__ = [
+    "DEFAULT_MAX_CELLS",
     "CellChange",
     "DatasetDiff",
     "DiffResult",
@@ -33,6 +44,12 @@ __all__ = [
     "diff_snapshots",
     "difference_text",
 ]
+
+
+#: Moved cells listed per diff (the largest differences first); counts are always complete.
+DEFAULT_MAX_CELLS = 50
+#: Coordinate values listed per changed dimension (the count and range are always given).
+MAX_VALUES = 10
 
 
 def cell_text(value: Any) -> str:
@@ -124,18 +141,26 @@ class DatasetDiff:
         ``"added"``/``"removed"``: the dataset exists only in the new snapshot / only in
         the reference.
     compared, identical, within, moved, added, removed : int
-        Cell counts: ``compared`` cells exist on both sides and are ``identical``,
-        ``within`` tolerance or ``moved``; ``added``/``removed`` cells exist on one side.
+        Cell counts: ``compared`` cells exist on both sides (same coordinate values) and
+        are ``identical``, ``within`` tolerance or ``moved``; ``added``/``removed`` cells
+        exist on one side.
     atol, rtol : float
         Dataset-level tolerance (variables may have their own; each moved cell carries
         the one applied).
     variables_added, variables_removed : list of str
     grid : dict
-        ``{dim: {"added": [values], "removed": [values]}}`` for dimensions whose
-        coordinates changed.
-    moved_cells, added_cells, removed_cells : list of CellChange
+        ``{dim: {"added": {count, values, range}, "removed": {...}}}`` for dimensions
+        whose coordinate values changed (at most :data:`MAX_VALUES` values listed).
+    dims_changed : dict
+        Variables whose dimensions changed (their cells count as removed and added).
+    moved_cells : list of CellChange
+        At most ``max_cells`` moved cells, the largest ``|difference|`` first.
     max_abs_difference : float
         Largest ``|new - old|`` over compared numeric cells (0 when none differ).
+    where_max : dict
+        Variable and coordinates of that cell (empty when none differ).
+    fail_on_added : bool
+        Whether added or removed cells fail this dataset (``--fail-on-added``).
     """
 
     name: str
@@ -149,31 +174,37 @@ class DatasetDiff:
     added: int = 0
     removed: int = 0
     max_abs_difference: float = 0.0
+    where_max: dict[str, Any] = field(default_factory=dict)
     variables_added: list[str] = field(default_factory=list)
     variables_removed: list[str] = field(default_factory=list)
-    grid: dict[str, dict[str, list]] = field(default_factory=dict)
+    grid: dict[str, dict[str, dict]] = field(default_factory=dict)
+    dims_changed: dict[str, dict] = field(default_factory=dict)
     moved_cells: list[CellChange] = field(default_factory=list)
-    added_cells: list[CellChange] = field(default_factory=list)
-    removed_cells: list[CellChange] = field(default_factory=list)
+    fail_on_added: bool = False
+
+    @property
+    def extended(self) -> bool:
+        """Cells were added or removed (a grid extended or cut, a variable or dataset new)."""
+        return bool(self.added or self.removed)
 
     @property
     def ok(self) -> bool:
-        """No cell moved, none added or removed."""
-        return self.moved == 0 and self.added == 0 and self.removed == 0
+        """No cell moved (and, with ``fail_on_added``, none added or removed)."""
+        return self.moved == 0 and not (self.fail_on_added and self.extended)
 
     @property
     def result(self) -> str:
-        """One word for tables: unchanged, within, moved, changed, added, removed."""
+        """One word for tables: unchanged, within, moved, extended, added, removed."""
         if self.status != "compared":
             return self.status
         if self.moved:
             return "moved"
-        if self.added or self.removed:
-            return "changed"
+        if self.extended:
+            return "extended"
         return "within" if self.within else "unchanged"
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-serialisable form."""
+        """JSON-serialisable form (bounded: counts, ranges and the listed cells only)."""
         return {
             "name": self.name,
             "status": self.status,
@@ -188,15 +219,19 @@ class DatasetDiff:
             "added": self.added,
             "removed": self.removed,
             "max_abs_difference": _jsonable(self.max_abs_difference),
+            "where_max": {k: _jsonable(v) for k, v in self.where_max.items()},
             "variables_added": list(self.variables_added),
             "variables_removed": list(self.variables_removed),
             "grid": {
-                dim: {k: [_jsonable(v) for v in vals] for k, vals in change.items()}
+                dim: {
+                    side: {k: ([_jsonable(x) for x in v] if isinstance(v, list) else v)
+                           for k, v in info.items()}
+                    for side, info in change.items()
+                }
                 for dim, change in self.grid.items()
             },
+            "dims_changed": self.dims_changed,
             "moved_cells": [c.to_dict() for c in self.moved_cells],
-            "added_cells": [c.to_dict() for c in self.added_cells],
-            "removed_cells": [c.to_dict() for c in self.removed_cells],
         }
 
 
@@ -215,6 +250,12 @@ class DiffResult:
         Where the tolerance mapping came from.
     default_atol, default_rtol : float
         Tolerance applied where no dataset or variable entry says otherwise.
+    notes : list of str
+        What the reader must know first (a change of the snapshot format).
+    max_cells : int
+        Moved cells listed at most (over all datasets).
+    fail_on_added : bool
+        Whether added or removed cells make the diff fail.
     """
 
     reference: str
@@ -225,10 +266,14 @@ class DiffResult:
     tolerance_source: str
     default_atol: float
     default_rtol: float
+    notes: list[str] = field(default_factory=list)
+    max_cells: int = DEFAULT_MAX_CELLS
+    fail_on_added: bool = False
 
     @property
     def ok(self) -> bool:
-        """Every dataset :attr:`DatasetDiff.ok`."""
+        """Every dataset :attr:`DatasetDiff.ok`: nothing moved (and nothing added or
+        removed, with ``fail_on_added``)."""
         return all(d.ok for d in self.datasets)
 
     @property
@@ -241,7 +286,9 @@ class DiffResult:
         keys = ("compared", "identical", "within", "moved", "added", "removed")
         out = {k: sum(getattr(d, k) for d in self.datasets) for k in keys}
         out["datasets"] = len(self.datasets)
-        out["datasets_changed"] = sum(not d.ok for d in self.datasets)
+        out["datasets_changed"] = sum(bool(d.moved or d.extended) for d in self.datasets)
+        out["datasets_moved"] = sum(bool(d.moved) for d in self.datasets)
+        out["datasets_extended"] = sum(d.extended for d in self.datasets)
         out["datasets_added"] = sum(d.status == "added" for d in self.datasets)
         out["datasets_removed"] = sum(d.status == "removed" for d in self.datasets)
         return out
@@ -250,172 +297,139 @@ class DiffResult:
     def summary(self) -> str:
         """One line: PASS/FAIL and the counts."""
         t = self.totals()
+        extended = ""
+        if t["added"] or t["removed"]:
+            extended = (f"; {t['added']:,} cells added and {t['removed']:,} removed in "
+                        f"{t['datasets_extended']} datasets")
+            if not self.fail_on_added:
+                extended += " (not a failure: accept them with flexarm accept)"
         if self.ok:
-            extra = f", {t['within']} changed within tolerance" if t["within"] else ""
-            return (
-                f"PASS: {t['compared']} cells in {t['datasets']} datasets within tolerance{extra}"
-            )
-        parts = [f"{t['moved']} moved", f"{t['added']} added", f"{t['removed']} removed"]
-        return (
-            f"FAIL: {', '.join(parts)} cells in {t['datasets_changed']} of {t['datasets']} datasets"
-        )
+            extra = f", {t['within']:,} changed within tolerance" if t["within"] else ""
+            return (f"PASS: {t['compared']:,} cells in {t['datasets']} datasets within "
+                    f"tolerance{extra}{extended}")
+        return (f"FAIL: {t['moved']:,} cells moved in {t['datasets_moved']} of "
+                f"{t['datasets']} datasets{extended}")
 
     def moved_cells(self) -> list[CellChange]:
-        """Moved cells of all datasets, by dataset."""
-        return [c for d in self.datasets for c in d.moved_cells]
+        """The listed moved cells of all datasets, the largest differences first, at most
+        :attr:`max_cells`."""
+        cells = [c for d in self.datasets for c in d.moved_cells]
+        cells.sort(key=lambda c: -_score(c.difference))
+        return cells[: self.max_cells]
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-serialisable form for a template (``json.dumps`` works on it)."""
+        """JSON-serialisable form for a template (``json.dumps`` works on it); its size is
+        bounded by the number of datasets and :attr:`max_cells`, not by the grids."""
         return {
             "ok": self.ok,
             "exit_code": self.exit_code,
             "summary": self.summary,
+            "notes": list(self.notes),
             "reference": self.reference,
             "new": self.new,
             "config_hash": {"reference": self.config_hash_reference, "new": self.config_hash_new},
             "tolerance_source": self.tolerance_source,
             "default_tolerance": {"atol": self.default_atol, "rtol": self.default_rtol},
+            "max_cells": self.max_cells,
+            "fail_on_added": self.fail_on_added,
             "totals": self.totals(),
             "datasets": [d.to_dict() for d in self.datasets],
             "moved_cells": [c.to_dict() for c in self.moved_cells()],
-            "added_cells": [c.to_dict() for d in self.datasets for c in d.added_cells],
-            "removed_cells": [c.to_dict() for d in self.datasets for c in d.removed_cells],
         }
 
 
-def _coord_key(value: Any) -> tuple:
-    """Hashable key of a coordinate value; numbers compare by value, NaN equals NaN."""
-    if isinstance(value, bool):
-        return ("b", value)
-    if isinstance(value, (int, float)):
-        value = float(value)
-        return ("n", "nan") if math.isnan(value) else ("n", value)
-    if isinstance(value, complex):
-        return ("c", repr(value))
-    return ("s", str(value))
+def _score(difference):
+    if difference is None:
+        return 0.0
+    return math.inf if math.isnan(difference) else abs(difference)
 
 
-class _KeyCache(dict):
-    """Memoised :func:`_coord_key`, keyed by type too (so ``1`` and ``True`` differ)."""
-
-    def __missing__(self, typed):
-        key = self[typed] = _coord_key(typed[1])
-        return key
-
-    def of(self, value: Any) -> tuple:
-        return self[(type(value), value)]
-
-
-def _cells(table: SnapshotTable, keys: _KeyCache) -> dict[tuple, tuple[dict, Any]]:
-    """``{(variable, coord keys): (coords, value)}`` in file order."""
-    dims = table.dim_names
-    positions = {
-        var: [(i, d) for i, d in enumerate(dims) if d in meta["dims"]]
-        for var, meta in table.variables.items()
-    }
-    cells = {}
-    for row in table.rows:
-        variable = row[-2]
-        pos = positions[variable]
-        key = (variable, tuple([(d, keys.of(row[i])) for i, d in pos]))
-        cells[key] = (pos, row)
-    return cells
-
-
-def _coords(cell: tuple) -> dict[str, Any]:
-    pos, row = cell
-    return {d: row[i] for i, d in pos}
-
-
-def _grid_values(table: SnapshotTable, keys: _KeyCache) -> dict[str, dict[tuple, Any]]:
-    dims = table.dim_names
-    values: dict[str, dict[tuple, Any]] = {d: {} for d in dims}
-    for i, d in enumerate(dims):
-        seen = values[d]
-        for row in table.rows:
-            if row[i] is not None:
-                seen.setdefault(keys.of(row[i]), row[i])
-    return values
-
-
-def _diff_tables(
-    name: str,
-    ref: SnapshotTable | None,
-    new: SnapshotTable | None,
-    tolerances: dict,
-    atol: float | None,
-    rtol: float | None,
-) -> DatasetDiff:
-    d_atol, d_rtol = resolve_tolerance(tolerances, name, atol=atol, rtol=rtol)
-    status = (
-        "compared"
-        if ref is not None and new is not None
-        else ("added" if ref is None else "removed")
-    )
-    out = DatasetDiff(name=name, status=status, atol=d_atol, rtol=d_rtol)
-    keys = _KeyCache()
-    ref_cells = _cells(ref, keys) if ref is not None else {}
-    new_cells = _cells(new, keys) if new is not None else {}
-
-    if ref is not None and new is not None:
-        out.variables_added = sorted(set(new.variables) - set(ref.variables))
-        out.variables_removed = sorted(set(ref.variables) - set(new.variables))
-        ref_grid, new_grid = _grid_values(ref, keys), _grid_values(new, keys)
-        for dim in sorted(set(ref_grid) | set(new_grid)):
-            r, n = ref_grid.get(dim, {}), new_grid.get(dim, {})
-            added = [v for k, v in n.items() if k not in r]
-            removed = [v for k, v in r.items() if k not in n]
-            if added or removed:
-                out.grid[dim] = {"added": added, "removed": removed}
-
-    tol_cache: dict[str, tuple[float, float]] = {}
-    counts = {"identical": 0, "within": 0, "moved": 0}
-    for key, cell in new_cells.items():
-        variable, new_value = key[0], cell[1][-1]
-        ref_cell = ref_cells.get(key)
-        if ref_cell is None:
-            out.added_cells.append(
-                CellChange(name, variable, _coords(cell), "added", new=new_value)
-            )
-            continue
-        if variable not in tol_cache:
-            tol_cache[variable] = resolve_tolerance(
-                tolerances, name, variable, atol=atol, rtol=rtol
-            )
-        old_value = ref_cell[1][-1]
-        if (
-            old_value == new_value
-            and type(old_value) is type(new_value)
-            and (not isinstance(old_value, float) or old_value != 0.0)
-        ):
-            counts["identical"] += 1  # fast path; signed zeros go through compare_values
-            continue
-        verdict, difference, tolerance = compare_values(old_value, new_value, *tol_cache[variable])
-        counts[verdict] += 1
-        if difference is not None and not math.isnan(difference):
-            out.max_abs_difference = max(out.max_abs_difference, abs(difference))
-        if verdict == "moved":
-            out.moved_cells.append(
-                CellChange(
-                    name,
-                    variable,
-                    _coords(cell),
-                    "moved",
-                    old_value,
-                    new_value,
-                    difference,
-                    tolerance,
-                )
-            )
-    out.identical, out.within, out.moved = counts["identical"], counts["within"], counts["moved"]
-    out.compared = sum(counts.values())
-    for key, cell in ref_cells.items():
-        if key not in new_cells:
-            out.removed_cells.append(
-                CellChange(name, key[0], _coords(cell), "removed", old=cell[1][-1])
-            )
-    out.added, out.removed = len(out.added_cells), len(out.removed_cells)
+def _values_summary(values) -> dict:
+    values = np.asarray(values).tolist()
+    out: dict[str, Any] = {"count": len(values), "values": values[:MAX_VALUES]}
+    numbers = [v for v in values if isinstance(v, (int, float)) and not isinstance(v, bool)]
+    if numbers and len(numbers) == len(values):
+        out["range"] = [min(numbers), max(numbers)]
     return out
+
+
+def _arrays(item):
+    """Variables of one snapshot dataset as arrays (text: in memory; NetCDF: lazily)."""
+    if item is None:
+        return {}
+    if isinstance(item, SnapshotBinary):
+        return dataset_arrays(item.open())
+    return table_arrays(item)
+
+
+def _dim_coords(variables) -> dict:
+    dims: dict = {}
+    for var in variables.values():
+        for d in var.dims:
+            dims.setdefault(d, var.coords[d])
+    return dims
+
+
+def _diff_dataset(name, ref, new, tolerances, atol, rtol, max_cells, fail_on_added):
+    d_atol, d_rtol = resolve_tolerance(tolerances, name, atol=atol, rtol=rtol)
+    status = "compared" if ref is not None and new is not None else (
+        "added" if ref is None else "removed")
+    out = DatasetDiff(name=name, status=status, atol=d_atol, rtol=d_rtol,
+                      fail_on_added=fail_on_added)
+    ref_vars, new_vars = _arrays(ref), _arrays(new)
+    if status == "compared":
+        out.variables_added = sorted(set(new_vars) - set(ref_vars))
+        out.variables_removed = sorted(set(ref_vars) - set(new_vars))
+        ref_dims, new_dims = _dim_coords(ref_vars), _dim_coords(new_vars)
+        for dim in sorted(set(ref_dims) & set(new_dims)):
+            _, _, added, removed = match_coords(ref_dims[dim], new_dims[dim])
+            if len(added) or len(removed):
+                out.grid[dim] = {"added": _values_summary(added),
+                                 "removed": _values_summary(removed)}
+    listed = []
+    for var in sorted(set(ref_vars) | set(new_vars)):
+        r, n = ref_vars.get(var), new_vars.get(var)
+        if r is None or n is None or set(r.dims) != set(n.dims):
+            out.added += n.size if n is not None else 0
+            out.removed += r.size if r is not None else 0
+            if r is not None and n is not None:
+                out.dims_changed[var] = {"reference": list(r.dims), "new": list(n.dims)}
+            continue
+        v_atol, v_rtol = resolve_tolerance(tolerances, name, var, atol=atol, rtol=rtol)
+        cmp, _ = compare_variable(r, n, v_atol, v_rtol, max_cells=max_cells)
+        out.compared += cmp.compared
+        out.identical += cmp.identical
+        out.within += cmp.within
+        out.moved += cmp.moved
+        out.added += n.size - cmp.compared
+        out.removed += r.size - cmp.compared
+        if cmp.max_abs > out.max_abs_difference:
+            out.max_abs_difference = cmp.max_abs
+            out.where_max = {"variable": var, **(cmp.where_max or {})}
+        listed += [(item, var) for item in cmp.top]
+    listed.sort(key=lambda t: (-t[0][0], t[1], -t[0][1]))
+    out.moved_cells = [
+        CellChange(name, var, item[2], "moved", item[3], item[4], item[5], item[6])
+        for item, var in listed[:max_cells]
+    ]
+    return out
+
+
+def _version_note(ref_manifest, new_manifest) -> list[str]:
+    old = ref_manifest.get("format_version")
+    new = new_manifest.get("format_version")
+    if old == new:
+        return []
+    changes = "; ".join(VERSION_NOTES.get(v, "") for v in range(min(old, new) + 1,
+                                                                 max(old, new) + 1))
+    note = (
+        f"The reference is snapshot format version {old}, the new snapshot version {new} "
+        f"(this flexarm writes version {FORMAT_VERSION}): {changes}. Datasets whose layout "
+        "changed cannot be matched cell by cell and show as removed and added; check the "
+        "comparison with the paper in the report, then accept the new snapshot once "
+        "(flexarm accept) to move the reference to the new format."
+    )
+    return [note]
 
 
 def diff_snapshots(
@@ -425,8 +439,10 @@ def diff_snapshots(
     atol: float | None = None,
     rtol: float | None = None,
     tolerances: dict | None = None,
+    max_cells: int = DEFAULT_MAX_CELLS,
+    fail_on_added: bool = False,
 ) -> DiffResult:
-    """Compare two snapshots cell by cell.
+    """Compare two snapshots cell by cell, cells matched by coordinate values.
 
     Parameters
     ----------
@@ -436,7 +452,11 @@ def diff_snapshots(
         Override every tolerance (the ``--atol`` / ``--rtol`` flags).
     tolerances : dict, optional
         Tolerance mapping; by default the one recorded in the new snapshot's manifest,
-        else the reference's (see the module docstring).
+        else the reference's (see :mod:`flexarm.regression.tolerances`).
+    max_cells : int
+        Moved cells kept for listing (the largest differences first).
+    fail_on_added : bool
+        Make added or removed cells (an extended grid, a new dataset) fail the diff.
 
     Returns
     -------
@@ -472,10 +492,16 @@ def diff_snapshots(
     default_atol, default_rtol = resolve_tolerance(tolerances, "", atol=atol, rtol=rtol)
 
     names = sorted(set(ref_tables) | set(new_tables))
-    datasets = [
-        _diff_tables(name, ref_tables.get(name), new_tables.get(name), tolerances, atol, rtol)
-        for name in names
-    ]
+    cache = netCDF4.get_chunk_cache()
+    netCDF4.set_chunk_cache(4 << 20)  # HDF5 keeps each variable's cache until close
+    try:
+        datasets = [
+            _diff_dataset(name, ref_tables.get(name), new_tables.get(name), tolerances, atol,
+                          rtol, max_cells, fail_on_added)
+            for name in names
+        ]
+    finally:
+        netCDF4.set_chunk_cache(*cache)
     return DiffResult(
         reference=str(ref_dir),
         new=str(new_dir),
@@ -485,4 +511,7 @@ def diff_snapshots(
         tolerance_source=source,
         default_atol=default_atol,
         default_rtol=default_rtol,
+        notes=_version_note(ref_manifest, new_manifest),
+        max_cells=max_cells,
+        fail_on_added=fail_on_added,
     )

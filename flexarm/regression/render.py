@@ -22,8 +22,42 @@ __all__ = [
 DEFAULT_MAX_ROWS = 200
 
 
-def _fmt_values(values: list) -> str:
-    return ", ".join(cell_text(v) for v in values) or "none"
+def _fmt_values(info: dict) -> str:
+    """``3 (0.5, 1.5, 2.5)`` or ``1,000 (0 ... 20; first: 0, 0.02, ...)``."""
+    n = info["count"]
+    if not n:
+        return "none"
+    values = ", ".join(cell_text(v) for v in info["values"])
+    if n <= len(info["values"]):
+        return f"{n:,} ({values})"
+    span = f"{cell_text(info['range'][0])} ... {cell_text(info['range'][1])}; " \
+        if "range" in info else ""
+    return f"{n:,} ({span}first: {values}, ...)"
+
+
+def _change_lines(d) -> list[str]:
+    """What was added or removed in one dataset, one line each (bounded)."""
+    lines = []
+    if d.status == "added":
+        lines.append(f"dataset added (only in the new snapshot), {d.added:,} cells")
+    elif d.status == "removed":
+        lines.append(f"dataset removed (only in the reference), {d.removed:,} cells")
+    lines += [f"variable added: {var}" for var in d.variables_added]
+    lines += [f"variable removed: {var}" for var in d.variables_removed]
+    for dim, change in d.grid.items():
+        lines.append(f"{dim}: values added {_fmt_values(change['added'])}; "
+                     f"removed {_fmt_values(change['removed'])}")
+    for var, dims in d.dims_changed.items():
+        lines.append(f"variable {var}: dimensions {', '.join(dims['reference'])} -> "
+                     f"{', '.join(dims['new'])} (its cells count as removed and added)")
+    return lines
+
+
+def _where_max(d) -> str:
+    if not d.where_max:
+        return ""
+    where = ", ".join(f"{k}={cell_text(v)}" for k, v in d.where_max.items() if k != "variable")
+    return f"max |difference| {d.max_abs_difference:.3e} at {d.where_max['variable']} [{where}]"
 
 
 def _header_lines(result: DiffResult) -> list[str]:
@@ -38,6 +72,7 @@ def _header_lines(result: DiffResult) -> list[str]:
     ]
     if result.config_hash_reference != result.config_hash_new:
         lines.append("Note: the two snapshots were made with different configurations.")
+    lines += [f"Note: {note}" for note in result.notes]
     return lines
 
 
@@ -45,7 +80,7 @@ _COUNT_COLUMNS = ("compared", "moved", "within", "added", "removed")
 
 
 def _counts(d) -> tuple[str, ...]:
-    return tuple(str(getattr(d, k)) for k in _COUNT_COLUMNS)
+    return tuple(f"{getattr(d, k):,}" for k in _COUNT_COLUMNS)
 
 
 def _text_table(header: tuple[str, ...], rows: list[tuple[str, ...]], *, left: int) -> list[str]:
@@ -98,28 +133,14 @@ def format_text(result: DiffResult, *, max_rows: int | None = DEFAULT_MAX_ROWS) 
     )
 
     for d in result.datasets:
-        if d.ok:
+        changes, where = _change_lines(d), _where_max(d)
+        if not (d.moved or changes):
             continue
         lines.append("")
-        if d.status == "added":
-            lines.append(f"{d.name}: ADDED dataset (only in the new snapshot), {d.added} cells")
-        elif d.status == "removed":
-            lines.append(f"{d.name}: REMOVED dataset (only in the reference), {d.removed} cells")
-        else:
-            lines.append(
-                f"{d.name}: {d.moved} moved, {d.added} added, {d.removed} removed"
-                f" of {d.compared} compared cells"
-            )
-        for var in d.variables_added:
-            lines.append(f"  variable added: {var}")
-        for var in d.variables_removed:
-            lines.append(f"  variable removed: {var}")
-        for dim, change in d.grid.items():
-            lines.append(
-                f"  grid {dim}: added {_fmt_values(change['added'])};"
-                f" removed {_fmt_values(change['removed'])}"
-            )
-        shown, more = _capped(d.moved_cells, max_rows)
+        lines.append(f"{d.name}: {d.moved:,} moved, {d.added:,} added, {d.removed:,} removed "
+                     f"of {d.compared:,} compared cells" + (f"; {where}" if where else ""))
+        lines += [f"  {line}" for line in changes]
+        shown, _ = _capped(d.moved_cells, max_rows)
         for c in shown:
             lines.append(
                 f"  MOVED   {c.variable} [{c.coords_text}]: "
@@ -127,20 +148,9 @@ def format_text(result: DiffResult, *, max_rows: int | None = DEFAULT_MAX_ROWS) 
                 f"  (diff {difference_text(c.difference)}"
                 + (f", tol {c.tolerance:.1e})" if c.tolerance is not None else ")")
             )
-        if more:
-            lines.append(f"  ... {more} more moved cells")
-        if d.status == "compared":
-            for kind, cells, attr in (
-                ("ADDED  ", d.added_cells, "new"),
-                ("REMOVED", d.removed_cells, "old"),
-            ):
-                shown, more = _capped(cells, max_rows)
-                for c in shown:
-                    lines.append(
-                        f"  {kind} {c.variable} [{c.coords_text}] = {cell_text(getattr(c, attr))}"
-                    )
-                if more:
-                    lines.append(f"  ... {more} more {kind.strip().lower()} cells")
+        unlisted = d.moved - len(shown)
+        if unlisted > 0:
+            lines.append(f"  ... {unlisted:,} more moved cells (the largest are listed)")
     lines += ["", result.summary]
     return "\n".join(lines) + "\n"
 
@@ -170,7 +180,7 @@ def format_markdown(result: DiffResult, *, max_rows: int | None = DEFAULT_MAX_RO
     moved = result.moved_cells()
     if moved:
         lines += ["", "#### Moved cells", ""]
-        shown, more = _capped(moved, max_rows)
+        shown, _ = _capped(moved, max_rows)
         lines += _markdown_table(
             ("dataset", "variable", "coordinates", "old", "new", "difference", "tolerance"),
             "lllrrrr",
@@ -179,45 +189,18 @@ def format_markdown(result: DiffResult, *, max_rows: int | None = DEFAULT_MAX_RO
               f"{c.tolerance:.1e}" if c.tolerance is not None else "")
              for c in shown],
         )
-        if more:
-            lines += ["", f"... {more} more moved cells"]
 
+    total_moved = sum(d.moved for d in result.datasets)
+    if moved and total_moved > len(shown):
+        lines += ["", (f"{total_moved - len(shown):,} more moved cells are not listed "
+                       f"(at most {result.max_cells} are kept, the largest first).")]
     structural = []
     for d in result.datasets:
-        if d.status == "added":
-            structural.append(f"- `{_md(d.name)}`: dataset **added** ({d.added} cells)")
-        elif d.status == "removed":
-            structural.append(f"- `{_md(d.name)}`: dataset **removed** ({d.removed} cells)")
-        for var in d.variables_added:
-            structural.append(f"- `{_md(d.name)}`: variable `{_md(var)}` added")
-        for var in d.variables_removed:
-            structural.append(f"- `{_md(d.name)}`: variable `{_md(var)}` removed")
-        for dim, change in d.grid.items():
-            structural.append(
-                f"- `{_md(d.name)}`, grid `{_md(dim)}`: added {_md(_fmt_values(change['added']))};"
-                f" removed {_md(_fmt_values(change['removed']))}"
-            )
+        structural += [f"- `{_md(d.name)}`: {_md(line)}" for line in _change_lines(d)]
+        if d.moved and d.where_max:
+            structural.append(f"- `{_md(d.name)}`: {_md(_where_max(d))}")
     if structural:
-        lines += ["", "#### Added and removed", ""] + structural
-
-    cells = [
-        c
-        for d in result.datasets
-        if d.status == "compared"
-        for c in d.added_cells + d.removed_cells
-    ]
-    if cells:
-        lines += ["", "#### Added and removed cells", ""]
-        shown, more = _capped(cells, max_rows)
-        lines += _markdown_table(
-            ("dataset", "change", "variable", "coordinates", "value"),
-            "llllr",
-            [(f"`{_md(c.dataset)}`", c.status, f"`{_md(c.variable)}`", _md(c.coords_text),
-              _md(cell_text(c.new if c.status == "added" else c.old)))
-             for c in shown],
-        )
-        if more:
-            lines += ["", f"... {more} more added or removed cells"]
+        lines += ["", "#### Per dataset", ""] + structural
     return "\n".join(lines) + "\n"
 
 
@@ -231,7 +214,8 @@ def diff_to_html_fragment(result: DiffResult, *, max_rows: int | None = DEFAULT_
     """
     e = html.escape
     css = "diff-pass" if result.ok else "diff-fail"
-    parts = [
+    parts = [f'<p class="diff-note">{e(note)}</p>' for note in result.notes]
+    parts += [
         f'<p class="diff-summary {css}">{e(result.summary)}</p>',
         '<table class="diff-counts">',
         "<thead><tr><th>dataset</th><th>result</th>"
@@ -241,7 +225,7 @@ def diff_to_html_fragment(result: DiffResult, *, max_rows: int | None = DEFAULT_
     for d in result.datasets:
         parts.append(
             f'<tr class="{"ok" if d.ok else "changed"}"><td>{e(d.name)}</td><td>{e(d.result)}</td>'
-            + "".join(f'<td class="num">{getattr(d, k)}</td>' for k in _COUNT_COLUMNS)
+            + "".join(f'<td class="num">{getattr(d, k):,}</td>' for k in _COUNT_COLUMNS)
             + "</tr>"
         )
     parts.append("</tbody></table>")
@@ -252,7 +236,7 @@ def diff_to_html_fragment(result: DiffResult, *, max_rows: int | None = DEFAULT_
             "<th>coordinates</th><th>old</th><th>new</th><th>difference</th>"
             "<th>tolerance</th></tr></thead><tbody>"
         )
-        shown, more = _capped(moved, max_rows)
+        shown, _ = _capped(moved, max_rows)
         for c in shown:
             d = c.to_dict()
             parts.append(
@@ -262,6 +246,14 @@ def diff_to_html_fragment(result: DiffResult, *, max_rows: int | None = DEFAULT_
                 f'<td class="num">{e(d["tolerance_text"])}</td></tr>'
             )
         parts.append("</tbody></table>")
-        if more:
-            parts.append(f"<p>... {more} more moved cells</p>")
+        total = sum(d.moved for d in result.datasets)
+        if total > len(shown):
+            parts.append(f"<p>{total - len(shown):,} more moved cells are not listed (the "
+                         "largest are).</p>")
+    notes = [(d.name, line) for d in result.datasets for line in _change_lines(d)]
+    notes += [(d.name, _where_max(d)) for d in result.datasets if d.moved and d.where_max]
+    if notes:
+        parts.append('<ul class="diff-structure">')
+        parts += [f"<li><code>{e(n)}</code>: {e(line)}</li>" for n, line in notes]
+        parts.append("</ul>")
     return "\n".join(parts) + "\n"

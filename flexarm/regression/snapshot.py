@@ -38,11 +38,27 @@ adds lines instead of rewriting a row header; variables with different dimension
 (a table's cells and a figure's curves) share one layout; and the format needs no
 knowledge of the dataset, so any new table or figure dataset is covered with no code.
 
+Large datasets
+--------------
+A dataset of more than ``text_cells`` cells (default 50,000: a study of ~800 points with
+all its models) is written as ``<dataset>.nc`` - its values, coordinates and units,
+zlib-compressed NetCDF - with ``<dataset>.summary.csv`` beside it: one line per dimension
+coordinate (size, first and last value) and per variable (shape, count, NaNs, min, max and
+mean, exact).  The diff reads the NetCDF file block by block; a reviewer reads the summary.
+Text would be three times larger than the binary for such a dataset and unreadable at a
+million lines; full-precision float64 values barely compress either way (1.04x measured),
+so the binary is lossless and the summary is what git shows.
+
 ``manifest.json`` (sorted keys, indent 2, trailing newline) holds ``format``,
 ``format_version``, ``config_hash``, the ``tolerances`` to apply when diffing (or
-``null``) and, per dataset, its ``file``, ``sha256``, ``rows``, ``dims`` (sizes),
-``coords`` (how each dimension is written: a dtype kind or ``"position"``) and
-``variables`` (dims, dtype, role, units).
+``null``) and, per dataset, its ``representation`` (``"text"`` or ``"netcdf"``),
+``file``, ``sha256``, ``rows`` (text) or ``cells`` (netcdf), ``summary`` and
+``summary_sha256`` (netcdf), ``dims`` (sizes), ``coords`` (how each dimension is
+written: a dtype kind or ``"position"``) and ``variables`` (dims, dtype, role, units).
+
+Format versions: 1 (flexarm <= 0.1: text only, studies indexed by point number) and 2
+(this one: studies indexed by parameter values, large datasets as NetCDF).  Both are
+read; :mod:`flexarm.regression.diff` says so when two snapshots differ in version.
 """
 
 from __future__ import annotations
@@ -60,14 +76,18 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from flexarm.regression.files import atomic_write
+from flexarm.regression.files import atomic_write, replacing
 
 __all__ = [
     "FORMAT",
     "FORMAT_VERSION",
     "MANIFEST",
+    "READ_VERSIONS",
+    "TEXT_CELLS",
+    "SnapshotBinary",
     "SnapshotError",
     "SnapshotTable",
+    "cell_count",
     "file_sha256",
     "format_value",
     "parse_value",
@@ -80,7 +100,17 @@ __all__ = [
 #: Name recorded in every manifest, checked on reading.
 FORMAT = "flexarm-snapshot"
 #: Version of the file layout described in this module's docstring.
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
+#: Versions this flexarm reads (1: text only, studies indexed by point number).
+READ_VERSIONS = (1, 2)
+#: Datasets with more cells than this are written as NetCDF + a text summary.
+TEXT_CELLS = 50_000
+#: What changed in each format version, for a diff across versions.
+VERSION_NOTES = {
+    2: "studies and tables are indexed by parameter values (dimensions named after the "
+       "varied parameters) instead of a point number, and datasets above the text size are "
+       "stored as NetCDF with a text summary",
+}
 #: File name of the manifest inside a snapshot directory.
 MANIFEST = "manifest.json"
 
@@ -129,6 +159,20 @@ class SnapshotTable:
     def records(self) -> list[dict[str, Any]]:
         """Rows as dictionaries keyed by column name."""
         return [dict(zip(self.columns, row, strict=True)) for row in self.rows]
+
+
+@dataclass(frozen=True)
+class SnapshotBinary:
+    """One large dataset of a snapshot, stored as NetCDF (read lazily with :meth:`open`)."""
+
+    name: str
+    path: Path
+    dims: dict[str, int] = field(default_factory=dict)
+    variables: dict[str, dict] = field(default_factory=dict)
+
+    def open(self) -> xr.Dataset:
+        """The dataset, lazily (``cache=False``: blocks read are not kept)."""
+        return xr.open_dataset(self.path, cache=False)
 
 
 # --------------------------------------------------------------------------- values
@@ -298,8 +342,69 @@ def _json_text(obj: Any) -> str:
 
 
 def file_sha256(path: str | os.PathLike) -> str:
-    """Hex sha256 of a file's bytes."""
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+    """Hex sha256 of a file's bytes (read in blocks)."""
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def cell_count(ds: xr.Dataset) -> int:
+    """Cells of a dataset in a snapshot: every value of every data variable and non-index
+    coordinate."""
+    return sum(int(ds[name].size) for name in _snapshot_variables(ds))
+
+
+def _binary_copy(ds: xr.Dataset) -> xr.Dataset:
+    """What a NetCDF snapshot file holds: values, coordinates, ``units``; no other attrs."""
+    out = ds.copy()
+    out.attrs = {}
+    for name in out.variables:
+        units = out[name].attrs.get("units")
+        out[name].attrs = {"units": units} if isinstance(units, str) else {}
+        out[name].encoding = {}
+    return out
+
+
+def _write_binary(path: Path, ds: xr.Dataset) -> None:
+    copy = _binary_copy(ds)
+    encoding = {
+        name: {"zlib": True, "complevel": 4, "shuffle": True}
+        for name, var in copy.variables.items()
+        if var.ndim and var.dtype.kind in "fiub" and name not in copy.dims
+    }
+    with replacing(path) as tmp:
+        copy.to_netcdf(tmp, engine="netcdf4", encoding=encoding)
+
+
+SUMMARY_COLUMNS = ("name", "dims", "shape", "count", "nan", "min", "max", "mean")
+
+
+def summary_text(ds: xr.Dataset) -> str:
+    """The text summary of a large dataset: one line per dimension coordinate (size, first,
+    last value) and per variable (shape, count, NaNs, min, max, mean; exact ``repr``)."""
+    rows = []
+    for dim in sorted(str(d) for d in ds.dims):
+        if dim in ds.coords:
+            v = ds[dim].values
+            kind = _kind(v.dtype)
+            ends = [format_value(v[0], kind), format_value(v[-1], kind)] if len(v) else ["", ""]
+            rows.append([dim, dim, str(len(v)), str(len(v)), "", *ends, ""])
+    for name in _snapshot_variables(ds):
+        var = ds[name].variable
+        dims = sorted(str(d) for d in var.dims)
+        shape = "x".join(str(ds.sizes[d]) for d in dims) or "1"
+        row = [name, " ".join(dims), shape, str(var.size), "", "", "", ""]
+        if var.dtype.kind in "fiub":
+            values = np.asarray(var.values, dtype=float).ravel()
+            finite = values[np.isfinite(values)]
+            row[4] = str(int(np.isnan(values).sum()))
+            if finite.size:
+                row[5:] = [repr(float(finite.min())), repr(float(finite.max())),
+                           repr(float(np.mean(finite)))]
+        rows.append(row)
+    return _csv_text(list(SUMMARY_COLUMNS), rows)
 
 
 def write_snapshot(
@@ -308,6 +413,7 @@ def write_snapshot(
     *,
     config_hash: str,
     tolerances: dict | None = None,
+    text_cells: int = TEXT_CELLS,
 ) -> Path:
     """Write a snapshot of ``datasets`` into ``outdir``.
 
@@ -324,6 +430,10 @@ def write_snapshot(
         Tolerances to apply when this snapshot is diffed, in the layout read by
         :func:`flexarm.regression.tolerances.load_tolerances` (``default``, ``datasets``), recorded
         as given.
+    text_cells : int
+        Datasets of at most this many cells are written as text, larger ones as NetCDF with
+        a text summary (see the module docstring).  A large dataset may be given lazily
+        (opened, not loaded): it is read one variable at a time.
 
     Returns
     -------
@@ -349,16 +459,23 @@ def write_snapshot(
     try:
         old = json.loads((outdir / MANIFEST).read_text(encoding="utf-8"))
         previous = {entry["file"] for entry in old.get("datasets", {}).values()}
+        previous |= {e["summary"] for e in old.get("datasets", {}).values() if "summary" in e}
     except (OSError, ValueError, AttributeError, KeyError, TypeError):
         pass
 
     entries = {}
     for name in sorted(datasets):
-        columns, rows, meta = snapshot_rows(datasets[name])
+        ds = datasets[name]
+        cells = cell_count(ds)
+        if cells > text_cells:
+            entries[name] = _write_large(outdir, name, ds, cells)
+            continue
+        columns, rows, meta = snapshot_rows(ds)
         data = _csv_text(columns, rows).encode("utf-8")
         filename = f"{name}.csv"
         atomic_write(outdir / filename, data)
         entries[name] = {
+            "representation": "text",
             "file": filename,
             "sha256": hashlib.sha256(data).hexdigest(),
             "rows": len(rows),
@@ -379,11 +496,46 @@ def write_snapshot(
     atomic_write(outdir / MANIFEST, text)
 
     written = {entry["file"] for entry in entries.values()}
+    written |= {entry["summary"] for entry in entries.values() if "summary" in entry}
     for stale in sorted(previous - written):
         stale_path = outdir / stale
-        if stale_path.parent == outdir and stale_path.suffix == ".csv" and stale_path.exists():
+        if (stale_path.parent == outdir and stale_path.suffix in (".csv", ".nc")
+                and stale_path.exists()):
             stale_path.unlink()
     return outdir / MANIFEST
+
+
+def _write_large(outdir: Path, name: str, ds: xr.Dataset, cells: int) -> dict:
+    """NetCDF copy + text summary of one large dataset; its manifest entry."""
+    filename, summary = f"{name}.nc", f"{name}.summary.csv"
+    _write_binary(outdir / filename, ds)
+    text = summary_text(ds).encode("utf-8")
+    atomic_write(outdir / summary, text)
+    dims = sorted(str(d) for d in ds.dims)
+    variables = {}
+    for var in _snapshot_variables(ds):
+        v = ds[var].variable
+        kind = _kind(v.dtype)
+        entry: dict[str, Any] = {
+            "dims": [d for d in dims if d in v.dims],
+            "dtype": "str" if kind == "s" else str(v.dtype),
+            "kind": kind,
+            "role": "coordinate" if var in ds.coords else "data",
+        }
+        if isinstance(v.attrs.get("units"), str):
+            entry["units"] = v.attrs["units"]
+        variables[var] = entry
+    return {
+        "representation": "netcdf",
+        "file": filename,
+        "sha256": file_sha256(outdir / filename),
+        "summary": summary,
+        "summary_sha256": hashlib.sha256(text).hexdigest(),
+        "cells": cells,
+        "dims": {d: int(ds.sizes[d]) for d in dims},
+        "coords": {d: (_kind(ds[d].dtype) if d in ds.coords else "position") for d in dims},
+        "variables": variables,
+    }
 
 
 # ---------------------------------------------------------------------- reading
@@ -412,10 +564,10 @@ def read_manifest(snapshot_dir: str | os.PathLike) -> dict:
         raise SnapshotError(f"{path}: manifest must be a JSON object")
     if manifest.get("format") != FORMAT:
         raise SnapshotError(f"{path}: 'format' is {manifest.get('format')!r}, expected {FORMAT!r}")
-    if manifest.get("format_version") != FORMAT_VERSION:
+    if manifest.get("format_version") not in READ_VERSIONS:
         raise SnapshotError(
             f"{path}: 'format_version' is {manifest.get('format_version')!r}; this flexarm"
-            f" reads version {FORMAT_VERSION}"
+            f" reads versions {', '.join(map(str, READ_VERSIONS))}"
         )
     datasets = manifest.get("datasets")
     if not isinstance(datasets, dict):
@@ -423,7 +575,9 @@ def read_manifest(snapshot_dir: str | os.PathLike) -> dict:
     for name, entry in datasets.items():
         if not isinstance(entry, dict):
             raise SnapshotError(f"{path}: datasets.{name} must be an object")
-        for key in ("file", "sha256", "columns", "variables"):
+        needed = ("file", "sha256", "variables")
+        needed += ("summary",) if entry.get("representation") == "netcdf" else ("columns",)
+        for key in needed:
             if key not in entry:
                 raise SnapshotError(f"{path}: datasets.{name} lacks {key!r}")
         file = entry["file"]
@@ -491,7 +645,26 @@ def _read_table(snapshot_dir: Path, name: str, entry: dict) -> SnapshotTable:
     )
 
 
-def read_snapshot(snapshot_dir: str | os.PathLike) -> dict[str, SnapshotTable]:
+def _read_binary(snapshot_dir: Path, name: str, entry: dict) -> SnapshotBinary:
+    for key, digest_key in (("file", "sha256"), ("summary", "summary_sha256")):
+        path = snapshot_dir / entry[key]
+        if not path.is_file():
+            raise SnapshotError(
+                f"{path}: file of dataset {name!r} listed in the manifest is missing")
+        if digest_key in entry and file_sha256(path) != entry[digest_key]:
+            raise SnapshotError(
+                f"{path}: sha256 does not match the manifest; the file was changed after the"
+                " snapshot was written"
+            )
+    return SnapshotBinary(
+        name=name,
+        path=snapshot_dir / entry["file"],
+        dims=dict(entry.get("dims", {})),
+        variables=dict(entry["variables"]),
+    )
+
+
+def read_snapshot(snapshot_dir: str | os.PathLike) -> dict[str, SnapshotTable | SnapshotBinary]:
     """Read every dataset of a snapshot, checking the manifest's hashes.
 
     Parameters
@@ -501,8 +674,9 @@ def read_snapshot(snapshot_dir: str | os.PathLike) -> dict[str, SnapshotTable]:
 
     Returns
     -------
-    dict of str to SnapshotTable
-        One long table per dataset, keyed by dataset name in alphabetical order.
+    dict of str to SnapshotTable or SnapshotBinary
+        One long table per text dataset, a lazily opened :class:`SnapshotBinary` per
+        NetCDF one, keyed by dataset name in alphabetical order.
 
     Raises
     ------
@@ -512,7 +686,11 @@ def read_snapshot(snapshot_dir: str | os.PathLike) -> dict[str, SnapshotTable]:
     """
     snapshot_dir = Path(snapshot_dir)
     manifest = read_manifest(snapshot_dir)
-    return {
-        name: _read_table(snapshot_dir, name, manifest["datasets"][name])
-        for name in sorted(manifest["datasets"])
-    }
+    out: dict[str, SnapshotTable | SnapshotBinary] = {}
+    for name in sorted(manifest["datasets"]):
+        entry = manifest["datasets"][name]
+        if entry.get("representation") == "netcdf":
+            out[name] = _read_binary(snapshot_dir, name, entry)
+        else:
+            out[name] = _read_table(snapshot_dir, name, entry)
+    return out

@@ -14,10 +14,13 @@ rule snapshot:
         directory("results/snapshot"),
     log:
         "logs/snapshot.log",
+    benchmark:
+        "results/benchmarks/snapshot.tsv"
     params:
         code=VIEW_HASH,
         config_hash=CONFIG_HASH,
         tolerances=CFG["tolerances"],
+        text_cells=CFG["snapshot_text_cells"],
     script:
         "../scripts/write_snapshot.py"
 
@@ -31,11 +34,14 @@ rule diff_reference:
         fragment="results/report/changes_fragment.html",
     log:
         "logs/diff_reference.log",
+    benchmark:
+        "results/benchmarks/diff_reference.tsv"
     params:
         code=VIEW_HASH,
         # a function, not the string: lint takes a path prefix of the inputs for a file
         reference=lambda wildcards: CFG["reference"],
         reference_state=reference_state(),
+        max_cells=CFG["diff_max_cells"],
     script:
         "../scripts/diff_reference.py"
 

@@ -4,6 +4,7 @@ The diff is :func:`flexarm.regression.cli.run_diff`, the one `flexarm diff` and
 `snakemake diff` run, so the report's PASS/FAIL is theirs: a damaged or edited reference
 file (exit status 2) is a FAIL here too.  The result is written whatever it is; the
 commands are the ones that fail on a change.
+At most ``diff_max_cells`` moved cells are listed; every dataset is summarised.
 """
 
 import html
@@ -19,7 +20,7 @@ from flexarm.studies.workflow import logged
 with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
     sm = snakemake  # noqa: F821
     reference = sm.params.reference
-    outcome = run_diff(reference, sm.input.snapshot)
+    outcome = run_diff(reference, sm.input.snapshot, max_cells=sm.params.max_cells)
     data = {"reference": reference, **outcome.to_dict()}
     if not Path(reference, MANIFEST).exists():
         data["reference"] = None
