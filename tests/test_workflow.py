@@ -21,6 +21,11 @@ SMALL = {
                   "models": ["published"], "n_modes": 3, "title": "A sweep"},
         "table3": {"vary": ["chi"], "values": [0.5, 0.75, 1, 1.25, 1.5, 2],
                    "published": "table3", "title": "Table 3"},
+        # the example map, small: 5 x 4 points, both models (difference maps), contours
+        "map": {"axes": {"chi": {"start": 0.25, "stop": 4, "num": 5},
+                         "alpha_m2": {"start": 0, "stop": 20, "num": 4}},
+                "fixed": {"alpha_M": 1}, "models": ["published", "continuum"], "n_modes": 3,
+                "contours": [{"modes": [2, 1], "level": 4}], "title": "Map"},
     },
     "mode_shapes": {"figA": {"vary": ["chi"], "values": [0.5, 2], "n_modes": 2,
                              "title": "Fig. A", "note": "Chosen for the test."}},
@@ -38,7 +43,7 @@ def make_workdir(tmp_path, cfg):
     (tmp_path / "config").mkdir()
     shutil.copytree(ROOT / "data", tmp_path / "data")
     with open(tmp_path / "config" / "config.yaml", "w") as fh:
-        yaml.safe_dump(cfg, fh)
+        yaml.safe_dump(cfg, fh, sort_keys=False)  # axes keep their order
     return tmp_path
 
 
@@ -61,7 +66,9 @@ def built(tmp_path_factory):
 def test_grid_is_split_into_chunks_per_model(built):
     chunks = sorted(p.relative_to(built / "results" / "chunks").as_posix()
                     for p in (built / "results" / "chunks").rglob("*.nc"))
-    assert chunks == ["sweep/published/0000.nc", "sweep/published/0001.nc",
+    assert chunks == ["map/continuum/0000.nc", "map/continuum/0001.nc",
+                      "map/published/0000.nc", "map/published/0001.nc",
+                      "sweep/published/0000.nc", "sweep/published/0001.nc",
                       "sweep/published/0002.nc", "table3/consistent/0000.nc",
                       "table3/continuum/0000.nc", "table3/published/0000.nc"]
     assert not list((built / "results").rglob("*.tmp"))
@@ -77,23 +84,36 @@ def test_chunk_dataset_contents(built):
         assert set(ds.data_vars) == {"beta_bar", "B2", "C1", "C2", "C3"}
         for name in list(ds.data_vars) + ["alpha_m2", "chi", "mode", "point"]:
             assert ds[name].attrs["units"] and ds[name].attrs["long_name"]
-        assert ds.attrs["model"] == "published"
-        assert ds.attrs["fixed_chi"] == 1.0 and "fixed_alpha_m2" not in ds.attrs
-        assert ds.attrs["flexarm_version"]
-        assert float(ds.alpha_m2[-1]) == 5.0
+        assert ds.attrs["model"] == "published" and ds.attrs["Conventions"].startswith("CF-")
+        assert ds.attrs["flexarm_version"] and ds.beta_bar.encoding["zlib"]
+        assert float(ds.alpha_m2[-1]) == 5.0 and set(ds.chi.values) == {1.0}
+    log = (built / "logs" / "solve_chunk" / "map" / "published" / "0001.log").read_text()
+    assert "points 10 to 19 of 20 (5 x 4 over chi, alpha_m2)" in log
 
 
 @pytest.mark.slow
 def test_merged_study_and_report(built):
     with xr.open_dataset(built / "results" / "studies" / "table3.nc") as ds:
         assert list(ds.model.values) == ["published", "consistent", "continuum"]
-        assert dict(ds.sizes) == {"model": 3, "point": 6, "mode": 6}
+        assert dict(ds.sizes) == {"model": 3, "chi": 6, "mode": 6}
+        assert ds.sel(chi=1.25).beta_bar.sizes == {"model": 3, "mode": 6}
+    with xr.open_dataset(built / "results" / "tables" / "table3.nc") as ds:
+        assert ds.printed.dims == ("chi", "mode") and ds.sel(chi=2.0).printed_label == 2.0
     with xr.open_dataset(built / "results" / "studies" / "sweep.nc") as ds:
-        assert ds.sizes["point"] == 25 and list(ds.point.values) == list(range(25))
+        assert ds.sizes["alpha_m2"] == 25 and ds.alpha_m2.values[-1] == 5.0
+    with xr.open_dataset(built / "results" / "studies" / "map.nc") as ds:
+        assert ds.beta_bar.dims == ("model", "chi", "alpha_m2", "mode")
+        point = ds.sel(chi=2.125, alpha_m2=ds.alpha_m2.values[1])
+        assert point.beta_bar.sizes == {"model": 2, "mode": 3}
+        assert float(ds.alpha_m2[1]) == 6.66666666667  # stored to 12 significant digits
+        for key in ("Conventions", "title", "history", "source", "references"):
+            assert ds.attrs[key]
+
     html = (built / "results" / "report" / "index.html").read_text()
     assert "<strong>36 of 36</strong> printed cells reproduced within 0.0001" in html
     assert 'id="sweep"' in html and "A sweep" in html and "No printed table" in html
-    assert 'src="figures/study-table3.svg"' in html
+    assert 'src="figures/study-table3.svg"' in html and 'src="figures/study-map.svg"' in html
+    assert "of each mode over χ × α<sub>m2</sub>" in html
     assert (built / "results" / "report" / "figures" / "study-sweep.svg").exists()
     assert str(built) not in html                      # no absolute paths in the result
     for fig in ("shapes-figA", "static_deflection", "continuum", "resonance-f8", "resonance-f9",
@@ -204,7 +224,7 @@ def test_editing_one_study_reruns_only_that_study(built, tmp_path):
     shutil.copytree(built, wd, symlinks=True)
     cfg = yaml.safe_load((wd / "config" / "config.yaml").read_text())
     cfg["studies"]["sweep"]["values"]["num"] = 26
-    (wd / "config" / "config.yaml").write_text(yaml.safe_dump(cfg))
+    (wd / "config" / "config.yaml").write_text(yaml.safe_dump(cfg, sort_keys=False))
     jobs = planned_jobs(wd)
     rules = {r for r, _ in jobs}
     assert {"solve_chunk", "merge_study", "plot_study", "report"} <= rules
@@ -287,3 +307,34 @@ def test_changes_page_against_a_reference(built, tmp_path):
     assert snakemake(wd, "--forcerun", "diff_reference").returncode == 0
     page = (wd / "results" / "report" / "changes.html").read_text()
     assert "diff-pass" in page and "within tolerance" in page
+
+
+@pytest.mark.slow
+def test_example_map_runs_from_its_config_file(tmp_path):
+    """config/examples/resonance_map.yaml as documented (--configfile, alone), made small."""
+    example = yaml.safe_load((ROOT / "config" / "examples" / "resonance_map.yaml").read_text())
+    axes = example["studies"]["resonance_map"]["axes"]
+    assert axes["chi"]["num"] == axes["alpha_m2"]["num"] == 400   # the documented 160,000
+    axes["chi"]["num"], axes["alpha_m2"]["num"] = 6, 5
+    wd = make_workdir(tmp_path, {"studies": {}})
+    (wd / "map.yaml").write_text(yaml.safe_dump(example))
+    res = snakemake(wd, "--configfile", "map.yaml", "--replace-workflow-config")
+    assert res.returncode == 0, res.stderr[-3000:]
+    with xr.open_dataset(wd / "results" / "studies" / "resonance_map.nc") as ds:
+        assert ds.beta_bar.sel(model="published", chi=4.0, alpha_m2=20.0).sizes == {"mode": 6}
+    html = (wd / "results" / "report" / "index.html").read_text()
+    assert "Where the first two frequencies are 1:3" in html
+    svg = (wd / "results" / "report" / "figures" / "study-resonance_map.svg").read_text()
+    assert "not reached" in svg or "<image" in svg
+    assert (wd / "results" / "report" / "index.html").stat().st_size < 3_000_000
+
+
+@pytest.mark.slow
+def test_a_repeated_axis_stops_the_run(tmp_path):
+    wd = make_workdir(tmp_path, {"studies": {}})
+    (wd / "bad.yaml").write_text("studies:\n  m:\n    axes:\n      chi: [1, 2]\n"
+                                 "      chi: [3]\n")
+    res = snakemake(wd, "--configfile", "bad.yaml")
+    assert res.returncode != 0
+    assert "config.studies.m.axes.chi: key 'chi' is given twice" in res.stderr
+    assert not (wd / "results").exists()
