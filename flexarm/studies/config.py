@@ -17,6 +17,7 @@ import math
 import re
 
 import jsonschema
+import numpy as np
 import yaml
 
 from flexarm.physics.modal import PARAMETERS
@@ -472,6 +473,13 @@ def _check_axis(key, name, spec):
         _check_value(f"{key}[{i}]", name, x)
 
 
+def _ends(key, spec):
+    """(key, value) pairs to check of an axis: a range by its ends, a list value by value."""
+    if isinstance(spec, dict):
+        return [(f"{key}.start", float(spec["start"])), (f"{key}.stop", float(spec["stop"]))]
+    return [(f"{key}[{i}]", float(x)) for i, x in enumerate(spec)]
+
+
 def _check_study_grid(base, study, raw, cfg):
     """Checks of a study's grid: vary + values or axes, fixed, size, jobs."""
     has_axes = bool(raw.get("axes"))
@@ -498,6 +506,11 @@ def _check_study_grid(base, study, raw, cfg):
         for p in study["vary"]:
             _check_axis(f"{base}.values", p, study["values"])
         sizes = [axis_size(study["values"])]
+    specs = study["axes"].items() if has_axes else [(None, study["values"])]
+    for p, spec in specs:
+        key = f"{base}.axes.{p}" if p else f"{base}.values"
+        _check_solver_domain(key if p else base, study["models"], study["n_modes"],
+                             [p] if p else study["vary"], study["fixed"], _ends(key, spec))
     if study["published"] and len(sizes) > 1:
         raise ConfigError(f"{base}.published: value {study['published']!r} is not allowed for a "
                           f"grid of {len(sizes)} axes; allowed: \"\" (a printed table has one)")
