@@ -148,7 +148,7 @@ MAP = {"axes": {"chi": {"start": 0.25, "stop": 4, "num": 40}, "alpha_m2": [0, 5,
      r"axes\.chi: \{start: 1, stop: 1, num: 3\} repeats grid points"),
     ({"axes": {"chi": {"start": 1, "stop": 2, "num": 4000},
                "alpha_m2": {"start": 0, "stop": 1, "num": 4000}}},
-     (r"config\.studies\.map: a grid of 4,000 x 4,000 = 16,000,000 points is not allowed; "
+     (r"config\.studies\.map\.axes: a grid of 4,000 x 4,000 = 16,000,000 points is not allowed; "
       r"allowed: at most max_points = 10,000,000")),
     ({"points_per_job": 1, "axes": {"chi": {"start": 1, "stop": 2, "num": 20000}}},
      r"map\.points_per_job: 1 points per job would split 20,000 points into 20,000 jobs"),

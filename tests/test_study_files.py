@@ -10,7 +10,14 @@ from flexarm.physics import eigen
 from flexarm.regression.diff import diff_snapshots
 from flexarm.regression.snapshot import read_manifest, read_snapshot, write_snapshot
 from flexarm.studies.grid import chunk_bounds, grid_of
-from flexarm.studies.io import chunk_dataset, merge_study, solve_study, write_netcdf
+from flexarm.studies.io import (
+    DamagedFileError,
+    chunk_dataset,
+    merge_study,
+    open_dataset,
+    solve_study,
+    write_netcdf,
+)
 
 MAP = {"axes": {"chi": [0.5, 1.0, 2.0], "alpha_m2": {"start": 0, "stop": 10, "num": 5}},
        "fixed": {"alpha_M": 1.5}}
@@ -72,6 +79,29 @@ def test_merge_refuses_missing_or_repeated_points(tmp_path):
     with pytest.raises(ValueError, match="another grid"):
         merge_study(chunks, other, tmp_path / "x.nc", study="m")
     assert not (tmp_path / "x.nc").exists() and not list(tmp_path.glob(".x.nc*"))
+
+
+def test_the_reader_is_lazy_and_names_a_damaged_block_when_it_is_read(tmp_path):
+    big = {"axes": {"chi": {"start": 0.5, "stop": 2, "num": 40},
+                    "alpha_m2": {"start": 0, "stop": 10, "num": 40}}}
+    grid, chunks = chunks_of(big, tmp_path, per=800, n_modes=6)
+    path = tmp_path / "study.nc"
+    merge_study(chunks, grid, path, study="big")
+    with open_dataset(path) as ds:  # lazy: nothing but the index coordinates is in memory
+        assert not ds.beta_bar.variable._in_memory
+        expected = ds.beta_bar.sel(chi=2.0, model="published").values
+    data = bytearray(path.read_bytes())
+    # zero a stretch in the middle of the data (header and metadata intact)
+    mid = len(data) // 2
+    data[mid:mid + 4096] = bytes(4096)
+    path.write_bytes(bytes(data))
+    with open_dataset(path) as ds:  # opens: the damage is in a block of data
+        assert ds.sizes["chi"] == 40
+        with pytest.raises(DamagedFileError, match=r"study\.nc is damaged \(.*\); rebuild it "
+                           r"with: snakemake --cores 2 --forcerun .*study\.nc"):
+            for name in ("beta_bar", "B2", "C1", "C2", "C3"):
+                ds[name].load()
+    assert expected.shape == (40, 6) and np.isfinite(expected).all()
 
 
 def test_joint_study_selects_on_either_parameter():

@@ -375,12 +375,9 @@ def load_data_file(cfg, key, loader):
                           f"{' '.join(str(exc).split())}") from None
 
 
-#: The largest grid of one study: planning time grows with the number of points.
-MAX_STUDY_POINTS = 1_000_000
-
-
 def _check_grid(base, study, raw):
-    """Domain checks of a grid (a study or a figure): values, fixed, vary."""
+    """Domain checks of a mode-shape figure's grid: values, fixed, vary (a study's grid:
+    :func:`_check_study_grid`)."""
     for p, v in study["fixed"].items():
         _check_value(f"{base}.fixed.{p}", p, v)
     both = sorted(set(study["vary"]) & set(raw.get("fixed", {})))
@@ -394,10 +391,6 @@ def _check_grid(base, study, raw):
         if v["stop"] < v["start"]:
             raise ConfigError(f"{base}.values.stop: value {v['stop']!r} is not allowed; "
                               f"allowed: >= start ({v['start']!r})")
-        if v["num"] > MAX_STUDY_POINTS:
-            raise ConfigError(f"{base}.values.num: value {v['num']!r} is not allowed; allowed: "
-                              f"at most {MAX_STUDY_POINTS} grid points per study (the plan "
-                              f"holds every point, so a larger grid would plan for hours)")
         if v["num"] > 1 and not v["start"] < v["stop"]:
             raise ConfigError(f"{base}.values: {{start: {v['start']!r}, stop: {v['stop']!r}, "
                               f"num: {v['num']!r}}} repeats grid points; allowed: stop > "
@@ -406,9 +399,6 @@ def _check_grid(base, study, raw):
                    (f"{base}.values.stop", float(v["stop"]))]
     else:
         values = [float(x) for x in study["values"]]
-        if len(values) > MAX_STUDY_POINTS:
-            raise ConfigError(f"{base}.values: {len(values)} values are not allowed; allowed: "
-                              f"at most {MAX_STUDY_POINTS} grid points per study")
         if len(set(values)) != len(values):
             dup = next(x for x in values if values.count(x) > 1)
             raise ConfigError(f"{base}.values: value {dup!r} appears twice; "
@@ -480,6 +470,26 @@ def _ends(key, spec):
     return [(f"{key}[{i}]", float(x)) for i, x in enumerate(spec)]
 
 
+def _check_size(base, specs, sizes, max_points):
+    """A grid of more than ``max_points`` points stops the run, under the key that sets its
+    size: ``values.num`` (or ``axes.<p>.num``) of a one-dimensional grid, ``axes`` of a
+    product."""
+    n = math.prod(sizes)
+    if n <= max_points:
+        return
+    allowed = (f"allowed: at most max_points = {max_points:,} grid points per study (raise "
+               f"max_points to run it)")
+    if len(specs) > 1:
+        shape = " x ".join(f"{k:,}" for k in sizes)
+        raise ConfigError(f"{base}.axes: a grid of {shape} = {n:,} points is not allowed; "
+                          f"{allowed}")
+    p, spec = specs[0]
+    key = f"{base}.axes.{p}" if p else f"{base}.values"
+    if isinstance(spec, dict):
+        raise ConfigError(f"{key}.num: value {spec['num']!r} is not allowed; {allowed}")
+    raise ConfigError(f"{key}: {n:,} values are not allowed; {allowed}")
+
+
 def _check_study_grid(base, study, raw, cfg):
     """Checks of a study's grid: vary + values or axes, fixed, size, jobs."""
     has_axes = bool(raw.get("axes"))
@@ -507,6 +517,7 @@ def _check_study_grid(base, study, raw, cfg):
             _check_axis(f"{base}.values", p, study["values"])
         sizes = [axis_size(study["values"])]
     specs = study["axes"].items() if has_axes else [(None, study["values"])]
+    _check_size(base, list(specs), sizes, cfg["max_points"])
     for p, spec in specs:
         key = f"{base}.axes.{p}" if p else f"{base}.values"
         _check_solver_domain(key if p else base, study["models"], study["n_modes"],
@@ -515,11 +526,6 @@ def _check_study_grid(base, study, raw, cfg):
         raise ConfigError(f"{base}.published: value {study['published']!r} is not allowed for a "
                           f"grid of {len(sizes)} axes; allowed: \"\" (a printed table has one)")
     n = math.prod(sizes)
-    if n > cfg["max_points"]:
-        shape = " x ".join(f"{k:,}" for k in sizes)
-        raise ConfigError(f"{base}: a grid of {shape} = {n:,} points is not allowed; allowed: "
-                          f"at most max_points = {cfg['max_points']:,} (raise max_points to "
-                          f"run it)")
     per = points_per_job(study["points_per_job"] or cfg["points_per_job"], n)
     jobs = -(-n // per)
     if jobs > MAX_JOBS:

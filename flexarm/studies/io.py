@@ -31,6 +31,7 @@ from pathlib import Path
 import netCDF4
 import numpy as np
 import xarray as xr
+from xarray.backends.netCDF4_ import NetCDF4ArrayWrapper
 
 import flexarm
 from flexarm.physics import eigen, modal
@@ -48,7 +49,6 @@ __all__ = [
     "chunk_dataset",
     "merge_study",
     "open_dataset",
-    "open_study",
     "solve_study",
     "write_netcdf",
 ]
@@ -191,23 +191,57 @@ class DamagedFileError(OSError):
     command that rebuilds it."""
 
 
-def open_dataset(path):
-    """The dataset in the NetCDF file ``path``, loaded into memory and closed.
+def _damaged(path, why):
+    return DamagedFileError(f"{path} is damaged ({why}); rebuild it with: snakemake --cores 2 "
+                            f"--forcerun {path}")
 
-    A damaged file (truncated, not NetCDF, unreadable) raises :class:`DamagedFileError`
-    naming the file and the command that rebuilds it, instead of the HDF5 library's error.
+
+_READ_ERRORS = (OSError, ValueError, RuntimeError, KeyError)
+
+
+class _CheckedArray(NetCDF4ArrayWrapper):
+    """xarray's lazy netCDF4 array, whose failed reads name the file and the command that
+    rebuilds it (a damaged block of a file whose header is intact shows only when read)."""
+
+    __slots__ = ()
+
+    def __getitem__(self, key):
+        try:
+            return super().__getitem__(key)
+        except (IndexError, FileNotFoundError):
+            raise
+        except _READ_ERRORS as err:
+            raise _damaged(self.datastore._filename, " ".join(str(err).split())) from None
+
+
+def open_dataset(path):
+    """The dataset in the NetCDF file ``path``, opened lazily.
+
+    Values are read from the file when used, a block at a time, and not kept
+    (``cache=False``), so a large study costs the memory of what is read; ``.load()`` it
+    to keep it, close it (or use ``with``) when done.  A damaged file raises
+    :class:`DamagedFileError` naming the file and the command that rebuilds it, instead of
+    the HDF5 library's error: at the open when its header, length or metadata are wrong
+    (:func:`flexarm.studies.recovery.damage`, then the netCDF library), and at the read of
+    a damaged block of data later.  A missing file raises :class:`FileNotFoundError`.
     """
     why = damage(path) if Path(path).is_file() else None
     if why is None:
         try:
-            with xr.open_dataset(path) as ds:
-                return ds.load()
+            ds = xr.open_dataset(path, engine="netcdf4", cache=False)
         except FileNotFoundError:
             raise
-        except (OSError, ValueError, RuntimeError, KeyError) as err:
+        except _READ_ERRORS as err:
             why = " ".join(str(err).split())
-    raise DamagedFileError(f"{path} is damaged ({why}); rebuild it with: snakemake --cores 2 "
-                           f"--forcerun {path}")
+    if why is not None:
+        raise _damaged(path, why)
+    for var in ds.variables.values():
+        data = var._data  # xarray's wrappers around the netCDF4 array (index coords: loaded)
+        while not isinstance(data, NetCDF4ArrayWrapper) and hasattr(data, "array"):
+            data = data.array
+        if type(data) is NetCDF4ArrayWrapper:
+            data.__class__ = _CheckedArray
+    return ds
 
 
 _MODE_ATTRS = {"long_name": "mode number", "units": "1"}
@@ -215,20 +249,6 @@ _BETA_ATTRS = {"long_name": "nondimensional eigenfrequency parameter beta L1", "
 _VARIABLES = {"beta_bar": _BETA_ATTRS} | {
     name: {"long_name": long_name, "units": "1"} for name, long_name in _CONSTANTS.items()
 }
-
-
-def _open_chunk(path):
-    """A chunk file opened with netCDF4; a damaged one raises :class:`DamagedFileError`."""
-    why = damage(path) if Path(path).is_file() else None
-    if why is None:
-        try:
-            return netCDF4.Dataset(path)
-        except FileNotFoundError:
-            raise
-        except (OSError, ValueError, RuntimeError, KeyError) as err:
-            why = " ".join(str(err).split())
-    raise DamagedFileError(f"{path} is damaged ({why}); rebuild it with: snakemake --cores 2 "
-                           f"--forcerun {path}")
 
 
 def _chunk_shape(shape, target=CHUNK_VALUES):
@@ -266,8 +286,8 @@ def merge_study(chunks, grid: Grid, out_path, *, study, title="", log=None):
         ``out_path``.
     """
     models = sorted(chunks, key=lambda m: eigen.ALL_MODELS.index(m))
-    with _open_chunk(next(iter(chunks.values()))[0]) as first:
-        n_modes = len(first.dimensions["mode"])
+    with open_dataset(next(iter(chunks.values()))[0]) as first:
+        n_modes = first.sizes["mode"]
     shape = (len(models), *grid.shape, n_modes)
     out_path = Path(out_path)
     history = f"flexarm solve_chunk ({len(next(iter(chunks.values())))} chunks per model), " \
@@ -317,16 +337,16 @@ def _stream(chunks, models, grid, n_modes, out, log):
     for m, model in enumerate(models):
         covered = np.zeros(grid.size, dtype=bool) if grid.size <= 10**8 else None
         for path in chunks[model]:
-            with _open_chunk(path) as ch:
-                ch.set_auto_mask(False)
-                if ch.getncattr("grid_hash") != grid.spec_hash() or ch.model != model:
+            with open_dataset(path) as ch:
+                if ch.attrs.get("grid_hash") != grid.spec_hash() or ch.attrs.get("model") != model:
                     raise ValueError(f"{path}: a chunk of another grid or model "
-                                     f"({ch.model}, grid {ch.getncattr('grid_hash')})")
-                points = ch["point"][:]
+                                     f"({ch.attrs.get('model')}, grid "
+                                     f"{ch.attrs.get('grid_hash')})")
+                points = ch["point"].values
                 start, stop = int(points[0]), int(points[-1]) + 1
-                if stop - start != len(points) or len(ch.dimensions["mode"]) != n_modes:
+                if stop - start != len(points) or ch.sizes["mode"] != n_modes:
                     raise ValueError(f"{path}: its points are not one range of the grid")
-                data = {name: ch[name][:] for name in out}
+                data = {name: ch[name].values for name in out}
             for offset, block in grid.slabs(start, stop):
                 bshape = tuple(s.stop - s.start for s in block)
                 n = math.prod(bshape)
@@ -345,22 +365,6 @@ def _stream(chunks, models, grid, n_modes, out, log):
         if covered is not None and not covered.all():
             missing = int(np.argmin(covered))
             raise ValueError(f"the chunks of model {model} do not cover point {missing}")
-
-
-def open_study(path):
-    """Open a study file lazily (``cache=False``: reading a block does not keep it); a
-    damaged file raises :class:`DamagedFileError` naming it and the command that rebuilds
-    it."""
-    why = damage(path) if Path(path).is_file() else None
-    if why is None:
-        try:
-            return xr.open_dataset(path, cache=False)
-        except FileNotFoundError:
-            raise
-        except (OSError, ValueError, RuntimeError, KeyError) as err:
-            why = " ".join(str(err).split())
-    raise DamagedFileError(f"{path} is damaged ({why}); rebuild it with: snakemake --cores 2 "
-                           f"--forcerun {path}")
 
 
 def solve_study(study, *, models=None, n_modes=None, name="study", points_per_job=None):

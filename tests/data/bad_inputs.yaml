@@ -97,7 +97,11 @@ config:
      expect: {path: [studies, table1, values, num], value: 10}}
   - {id: study-range-num-1e8, path: [studies, table1, values],
      value: {start: 0, stop: 1, num: 1e8}, outcome: error,
-     match: 'config\.studies\.table1\.values\.num: value 100000000 is not allowed; allowed: at most 1000000 grid points'}
+     match: 'config\.studies\.table1\.values\.num: value 100000000 is not allowed; allowed: at most max_points = 10,000,000 grid points per study \(raise max_points'}
+  - {id: study-axes-over-max-points, path: [studies, map],
+     value: {axes: {chi: {start: 0.5, stop: 2, num: 1e4}, alpha_m2: {start: 0, stop: 1, num: 1e4}}},
+     outcome: error,
+     match: 'config\.studies\.map\.axes: a grid of 10,000 x 10,000 = 100,000,000 points is not allowed; allowed: at most max_points = 10,000,000'}
   - {id: study-range-num-zero, path: [studies, table1, values],
      value: {start: 0, stop: 1, num: 0}, outcome: error,
      match: 'config\.studies\.table1\.values\.num: value 0 is not allowed'}

@@ -6,7 +6,7 @@ from pathlib import Path
 from flexarm.regression.files import atomic_write
 from flexarm.studies.compare import load_errata, summary_counts
 from flexarm.studies.figures import continuum_difference
-from flexarm.studies.io import open_dataset, open_study
+from flexarm.studies.io import open_dataset
 from flexarm.studies.shape_trends import shape_trend_table
 from flexarm.studies.workflow import logged
 from flexarm.view.report import (
@@ -26,11 +26,6 @@ from flexarm.view.report import (
     trace_links,
 )
 
-
-def _open(path):
-    return open_dataset(path)
-
-
 with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
     sm = snakemake  # noqa: F821
     cfg = sm.params.cfg
@@ -38,10 +33,10 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
     names = list(cfg["studies"])
     # studies are opened lazily: the report reads the points it shows, never a whole grid
     studies = {
-        n: {"cfg": cfg["studies"][n], "ds": open_study(p)}
+        n: {"cfg": cfg["studies"][n], "ds": open_dataset(p)}
         for n, p in zip(names, sm.input.studies, strict=True)
     }
-    comparisons = {Path(p).stem: _open(p) for p in sm.input.tables}
+    comparisons = {Path(p).stem: open_dataset(p) for p in sm.input.tables}
 
     def rel(path):
         return Path(path).relative_to(out.parent).as_posix()
@@ -55,7 +50,7 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
     def optional(name):
         """A dataset of the assumptions' sections, when the workflow provides it."""
         path = getattr(sm.input, name, None)
-        return _open(path) if path else None
+        return open_dataset(path) if path else None
 
     sections = []
     for n in names:
@@ -69,7 +64,7 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
     hit_k, total_k = summary_counts(comparisons.values(), "continuum")
 
     shape_names = [Path(p).stem.removeprefix("shapes-") for p in sm.input.shapes]
-    shape_ds = {n: _open(p) for n, p in zip(shape_names, sm.input.shapes, strict=True)}
+    shape_ds = {n: open_dataset(p) for n, p in zip(shape_names, sm.input.shapes, strict=True)}
     shapes = []
     for n, f in zip(shape_names, sm.input.shape_figures, strict=True):
         sec = shapes_context(n, cfg["mode_shapes"][n], shape_ds[n], rel(f))
@@ -80,10 +75,10 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
     shape_trends["trace"] = trace("shape_trends")
 
     res_figs = [(Path(p).stem.removeprefix("resonance-"),
-                 cfg["resonance"]["figures"][Path(p).stem.removeprefix("resonance-")], _open(p),
-                 rel(f))
+                 cfg["resonance"]["figures"][Path(p).stem.removeprefix("resonance-")],
+                 open_dataset(p), rel(f))
                 for p, f in zip(sm.input.resonance, sm.input.resonance_figures, strict=True)]
-    check = ([_open(sm.input.resonance_check[0]), _open(sm.input.resonance_check[1]),
+    check = ([open_dataset(sm.input.resonance_check[0]), open_dataset(sm.input.resonance_check[1]),
               rel(sm.input.resonance_check[2])] if sm.input.resonance_check else [])
     resonance = resonance_context(cfg["resonance"], res_figs, *check)
     for f in resonance["figures"]:
@@ -92,7 +87,7 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
     if resonance["check"]:
         resonance["check"]["trace"] = trace("check")
 
-    static = static_context(_open(sm.input.static), cfg["static_deflection"],
+    static = static_context(open_dataset(sm.input.static), cfg["static_deflection"],
                             rel(sm.input.static_figure))
     static["trace"] = trace("static")
     continuum = continuum_context(
