@@ -18,12 +18,23 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from flexarm.view.mathtext import TEX
+from flexarm.view.mathtext import label as _axis_label
+
 __all__ = ["MAX_SIDE", "frequency_ratio", "grid_dims", "map_plane", "plot_maps"]
 
 #: Values per axis read and drawn (the map of a 1000 x 1000 grid shows every 5th value).
 MAX_SIDE = 200
 
-_PLAIN = {"alpha_m1": "α_m1", "alpha_m2": "α_m2", "alpha_M": "α_M", "alpha_L": "α_L", "chi": "χ"}
+
+
+def _sym(name):
+    """Mathtext of a parameter (the report's notation, :data:`flexarm.view.mathtext.TEX`)."""
+    return f"${TEX[name]}$" if name in TEX else str(name)
+
+
+def _ratio(up, lo):
+    return rf"$\Omega_{{{up}}}/\Omega_{{{lo}}}$"
 
 
 def grid_dims(ds):
@@ -47,10 +58,10 @@ def map_plane(ds, dims=None, max_side=MAX_SIDE):
     for d in dims[2:]:
         mid = ds.sizes[d] // 2
         sel[d] = mid
-        notes.append(f"{_PLAIN.get(d, d)} = {float(ds[d].values[mid]):g}")
+        notes.append(f"{_sym(d)} = {float(ds[d].values[mid]):g}")
     strides = {d: max(1, -(-ds.sizes[d] // max_side)) for d in dims[:2]}
     sel.update({d: slice(None, None, k) for d, k in strides.items()})
-    thinned = [f"every {k}th {_PLAIN.get(d, d)}" for d, k in strides.items() if k > 1]
+    thinned = [f"every {k}th {_sym(d)}" for d, k in strides.items() if k > 1]
     return ds.isel(sel), ", ".join(notes + thinned)
 
 
@@ -76,9 +87,10 @@ def _contours(ax, x, y, beta, dims, contours):
         lo_r, hi_r = float(np.nanmin(r)), float(np.nanmax(r))
         if lo_r < c["level"] < hi_r:
             cs = ax.contour(x, y, r, levels=[c["level"]], colors="w", linewidths=1.3)
-            ax.clabel(cs, fmt=f"Ω{up}/Ω{lo} = {c['level']:g}", fontsize=6)
+            ax.clabel(cs, fmt=f"{_ratio(up, lo)} = {c['level']:g}", fontsize=6)
         else:
-            missed.append(f"Ω{up}/Ω{lo} = {c['level']:g} not reached ({lo_r:.3g} to {hi_r:.3g})")
+            missed.append(f"{_ratio(up, lo)} = {c['level']:g} not reached "
+                          f"({lo_r:.3g} to {hi_r:.3g})")
     return missed
 
 
@@ -103,10 +115,11 @@ def plot_maps(ds, study_cfg, out_path, save, model=None):
     missed = []
     for b, (kind, m) in enumerate(blocks):
         if kind == "beta":
-            z_all, label, cmap = beta, "β̄{n} ({m})", "viridis"
+            z_all, label, cmap = beta, r"$\bar{{\beta}}_{{{n}}}$ ({m})", "viridis"
         else:
             cont = plane.beta_bar.sel(model="continuum").load()
-            z_all, label, cmap = 100 * (beta - cont) / cont, "β̄{n}: {m} vs continuum [%]", "RdBu_r"
+            z_all, cmap = 100 * (beta - cont) / cont, "RdBu_r"
+            label = r"$\bar{{\beta}}_{{{n}}}$: {m} vs continuum [%]"
         for k in range(nrow * ncol):
             ax = axes[b * nrow + k // ncol, k % ncol]
             if k >= len(modes):
@@ -122,8 +135,8 @@ def plot_maps(ds, study_cfg, out_path, save, model=None):
             fig.colorbar(mesh, ax=ax, shrink=0.85).ax.tick_params(labelsize=6)
             missed = _contours(ax, x, y, beta, dims, contours)
             ax.set_title(label.format(n=modes[k], m=m), fontsize=8)
-            ax.set_xlabel(f"{_PLAIN.get(dims[1], dims[1])} [-]", fontsize=7)
-            ax.set_ylabel(f"{_PLAIN.get(dims[0], dims[0])} [-]", fontsize=7)
+            ax.set_xlabel(_axis_label([dims[1]]), fontsize=7)
+            ax.set_ylabel(_axis_label([dims[0]]), fontsize=7)
             ax.tick_params(labelsize=6)
     title = study_cfg.get("title") or ""
     lines = [title + (f" ({note})" if note else "")] + (["; ".join(missed)] if missed else [])
