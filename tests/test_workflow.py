@@ -11,6 +11,8 @@ import pytest
 import xarray as xr
 import yaml
 
+from flexarm.view.mathtext import symbol_html
+
 ROOT = Path(__file__).resolve().parent.parent
 SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
 
@@ -113,7 +115,7 @@ def test_merged_study_and_report(built):
     assert "<strong>36 of 36</strong> printed cells reproduced within 0.0001" in html
     assert 'id="sweep"' in html and "A sweep" in html and "No printed table" in html
     assert 'src="figures/study-table3.svg"' in html and 'src="figures/study-map.svg"' in html
-    assert "of each mode over χ × α<sub>m2</sub>" in html
+    assert f"of each mode over {symbol_html('chi')} × {symbol_html('alpha_m2')}" in html
     assert (built / "results" / "report" / "figures" / "study-sweep.svg").exists()
     assert str(built) not in html                      # no absolute paths in the result
     for fig in ("shapes-figA", "static_deflection", "continuum", "resonance-f8", "resonance-f9",
