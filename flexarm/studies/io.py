@@ -124,8 +124,10 @@ def write_netcdf(ds, path, *, compress=True):
         ds.to_netcdf(tmp, engine="netcdf4", encoding=_encoding(ds) if compress else None)
 
 
-#: Points solved per call of the solver inside a job (progress is logged after each).
-SOLVE_BLOCK = 2000
+#: Points solved per call of the solver inside a job (progress is logged after each): as
+#: many as a call needs for the solvers' ``auto`` engine to choose the compiled kernel
+#: (50,000 points, :mod:`flexarm.physics.modal`), so a large chunk runs compiled.
+SOLVE_BLOCK = 50_000
 
 
 def chunk_dataset(grid: Grid, start, stop, *, model, n_modes, study="", log=None):
