@@ -2,7 +2,13 @@
 
 from flexarm.studies.io import solve_study
 from flexarm.view.mathtext import symbol_html
-from flexarm.view.report import _shown_rows, provenance, study_context, trace_links
+from flexarm.view.report import (
+    _shown_rows,
+    provenance,
+    snapshot_files,
+    study_context,
+    trace_links,
+)
 
 
 def test_shown_rows_keeps_compared_rows_and_ends():
@@ -63,3 +69,17 @@ def test_trace_links_local_and_at_a_commit():
     away = trace_links([dict(items[0], code_is_local=False)], report_dir="results/report",
                        commit="abc")
     assert [(link["kind"], link["href"]) for link in away][2:] == [("rule", ""), ("script", "")]
+
+
+def test_snapshot_links_name_the_file_the_snapshot_holds():
+    items = [{"path": "results/studies/map.nc", "snapshot": "results/snapshot/study.map.csv"},
+             {"path": "results/studies/t.nc", "snapshot": "results/snapshot/study.t.csv"},
+             {"path": None, "snapshot": None, "rule": "report"}]
+    datasets = {"study.map": {"file": "study.map.nc", "representation": "netcdf",
+                              "summary": "study.map.summary.csv"},
+                "study.t": {"file": "study.t.csv", "representation": "text"}}
+    out = snapshot_files(items, datasets)
+    assert [i["snapshot"] for i in out] == ["results/snapshot/study.map.summary.csv",
+                                            "results/snapshot/study.t.csv", None]
+    assert items[0]["snapshot"] == "results/snapshot/study.map.csv"  # the input is kept
+    assert snapshot_files(items, {}) == items

@@ -34,6 +34,7 @@ __all__ = [
     "render",
     "shape_trends_context",
     "study_context",
+    "snapshot_files",
     "trace_links",
     "trends_context",
 ]
@@ -609,6 +610,25 @@ def eq33_context(ds):
     return {"variants": variants, "columns": [text_html(t) for _, t in names], "rows": rows,
             "k_max_dev": (f"{float(np.max(np.abs(k_cons - 1))):.1e}" if k_cons is not None
                           else None)}
+
+
+def snapshot_files(items, datasets):
+    """``items`` (trace items) with each snapshot link naming the file the snapshot holds.
+
+    The workflow plans a link to ``<snapshot>/<name>.csv``; a dataset larger than
+    ``snapshot_text_cells`` is stored as NetCDF with a text summary instead (snapshot
+    format 2), so its link becomes the summary (readable in a browser).  ``datasets`` is
+    the ``datasets`` mapping of the snapshot's manifest; a name it lacks keeps its link.
+    """
+    out = []
+    for item in items:
+        link = item.get("snapshot")
+        entry = datasets.get(Path(link).stem) if link else None
+        if entry:
+            item = dict(item, snapshot=(Path(link).parent / entry.get("summary", entry["file"]))
+                        .as_posix())
+        out.append(item)
+    return out
 
 
 def trace_links(items, *, report_dir, commit, repository_url=None):

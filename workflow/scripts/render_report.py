@@ -4,6 +4,7 @@ import json
 from pathlib import Path
 
 from flexarm.regression.files import atomic_write
+from flexarm.regression.snapshot import SnapshotError, read_manifest
 from flexarm.studies.compare import load_errata, summary_counts
 from flexarm.studies.figures import continuum_difference
 from flexarm.studies.io import open_dataset
@@ -21,6 +22,7 @@ from flexarm.view.report import (
     resonance_context,
     shape_trends_context,
     shapes_context,
+    snapshot_files,
     static_context,
     study_context,
     trace_links,
@@ -42,6 +44,11 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
         return Path(path).relative_to(out.parent).as_posix()
 
     traces = getattr(sm.params, "trace", None) or {}
+    try:  # the snapshot is made before the report (its diff is on the page)
+        snapshot = read_manifest(Path(sm.input.changes).parents[1] / "snapshot")["datasets"]
+    except SnapshotError:
+        snapshot = {}
+    traces = {key: snapshot_files(items, snapshot) for key, items in traces.items()}
 
     def trace(key):
         return trace_links(traces.get(key, []), report_dir=out.parent.as_posix(),
