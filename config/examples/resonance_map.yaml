@@ -13,7 +13,6 @@
 studies:
   resonance_map:
     title: Where the first two frequencies are 1:3
-    caption: beta_bar_n over chi x alpha_m2 (alpha_M = 1), with the curve Omega_2/Omega_1 = 3
     axes:
       chi: {start: 0.25, stop: 4, num: 400}
       alpha_m2: {start: 0, stop: 20, num: 400}

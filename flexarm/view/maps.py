@@ -21,7 +21,7 @@ import numpy as np
 from flexarm.view.mathtext import TEX
 from flexarm.view.mathtext import label as _axis_label
 
-__all__ = ["MAX_SIDE", "frequency_ratio", "grid_dims", "map_plane", "plot_maps"]
+__all__ = ["MAX_SIDE", "frequency_ratio", "grid_dims", "map_plane", "ordinal", "plot_maps"]
 
 #: Values per axis read and drawn (the map of a 1000 x 1000 grid shows every 5th value).
 MAX_SIDE = 200
@@ -31,6 +31,12 @@ MAX_SIDE = 200
 def _sym(name):
     """Mathtext of a parameter (the report's notation, :data:`flexarm.view.mathtext.TEX`)."""
     return f"${TEX[name]}$" if name in TEX else str(name)
+
+
+def ordinal(k):
+    """2 -> "2nd", 3 -> "3rd", 11 -> "11th" (for "every 2nd value")."""
+    suffix = "th" if 10 <= k % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(k % 10, "th")
+    return f"{k}{suffix}"
 
 
 def _ratio(up, lo):
@@ -61,7 +67,7 @@ def map_plane(ds, dims=None, max_side=MAX_SIDE):
         notes.append(f"{_sym(d)} = {float(ds[d].values[mid]):g}")
     strides = {d: max(1, -(-ds.sizes[d] // max_side)) for d in dims[:2]}
     sel.update({d: slice(None, None, k) for d, k in strides.items()})
-    thinned = [f"every {k}th {_sym(d)}" for d, k in strides.items() if k > 1]
+    thinned = [f"every {ordinal(k)} {_sym(d)}" for d, k in strides.items() if k > 1]
     return ds.isel(sel), ", ".join(notes + thinned)
 
 

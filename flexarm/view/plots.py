@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from flexarm.regression.files import replacing
-from flexarm.view.maps import grid_dims, plot_maps
+from flexarm.view.maps import grid_dims, ordinal, plot_maps
 from flexarm.view.mathtext import label as _axis_label
 
 __all__ = ["plot_continuum", "plot_mode_shapes", "plot_static", "plot_study", "save_svg"]
@@ -98,7 +98,7 @@ def plot_study(ds, study_cfg, out_path, cmp=None):
                         xycoords=("axes fraction", "data"), textcoords="offset points",
                         va="center", fontsize=9, color=colors[n % len(colors)],
                         annotation_clip=False)
-    ax.set_xlabel(_axis_label(names) + (f" (every {k}th point drawn)" if k > 1 else ""))
+    ax.set_xlabel(_axis_label(names) + (f" (every {ordinal(k)} point drawn)" if k > 1 else ""))
     ax.set_ylabel(r"$\bar{\beta}_n = \beta L_1$ [-]")
     ax.grid(alpha=0.3)
     ax.legend(handles=handles, fontsize=8.5, loc="lower center", bbox_to_anchor=(0.5, 1.0),
