@@ -34,7 +34,9 @@ try:
     )
 except fxconfig.ConfigError as exc:
     raise WorkflowError(f"Invalid configuration: {exc}") from None
-validate(CFG, schema="../schemas/config.schema.yaml")  # the checked config: numbers are numbers
+# the checked config against the schema (numbers are numbers); without filling defaults
+# again: the check dropped a varied parameter's default from `fixed`, which must stay dropped
+validate(CFG, schema="../schemas/config.schema.yaml", set_default=False)
 
 CONFIG_HASH = fxconfig.config_hash(CFG)
 STUDIES = list(CFG["studies"])  # config order: the report follows it
