@@ -97,7 +97,7 @@ JOB_MB = 300
 
 
 def chunk_points(wildcards):
-    start, stop = fxconfig.chunks(CFG, wildcards.study)[int(wildcards.chunk)]
+    start, stop = CHUNKS[wildcards.study][int(wildcards.chunk)]
     return stop - start
 
 
@@ -112,9 +112,12 @@ def solve_runtime(wildcards, attempt):
 
 
 def study_mem_mb(wildcards, attempt):
-    """Merging holds a study 2.6 times (measured, 100,000 points x 2 models): 3 times."""
+    """Merging held a study 2.6 times (measured, 100,000 points x 2 models): 3 times. The
+    merge now streams chunk by chunk (benchmarks/bench_scale.py: no job of a 10^6-point
+    study above 644 MB), so this is an upper bound; the grid's size comes from the chunk
+    ranges, without building the grid."""
     study = CFG["studies"][wildcards.study]
-    n_points = len(next(iter(fxconfig.study_grid(study).values())))
+    n_points = CHUNKS[wildcards.study][-1][1]
     data_mb = n_points * len(study["models"]) * study["n_modes"] * 5 * 8 / 1e6
     return (JOB_MB + 200 + int(3 * data_mb)) * attempt
 
