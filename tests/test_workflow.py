@@ -192,7 +192,8 @@ def planned_jobs(workdir):
     out = snakemake(workdir, "-n").stdout.splitlines()
     jobs, rule = [], None
     for line in out:
-        if line.startswith(("rule ", "localrule ")):
+        # a job of a group (profiles' `group:`) is printed indented under "Group job ..."
+        if line.strip().startswith(("rule ", "localrule ")):
             rule = line.split()[1].rstrip(":")
         elif line.strip().startswith("wildcards:") and rule:
             jobs.append((rule, line.split(":", 1)[1].strip()))
