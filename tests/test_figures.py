@@ -22,7 +22,11 @@ def test_mode_shapes_dataset_round_trips_and_is_normalised(tmp_path):
                 alpha_M=np.ones(2), alpha_L=np.ones(2))
     ds = reopen(figures.mode_shape_dataset(grid, varies=["chi"], n_modes=3, n_points=51),
                 tmp_path / "s.nc")
-    assert dict(ds.sizes) == {"curve": 2, "mode": 3, "position": 102}
+    assert dict(ds.sizes) == {"chi": 2, "mode": 3, "position": 102}
+    # indexed by the varied parameter, as a study file: one curve is a .sel away
+    assert figures.family_dim(ds) == "chi" and list(ds.chi.values) == [0.5, 2.0]
+    assert ds.displacement.sel(chi=2.0, mode=2).dims == ("position",)
+    assert ds.alpha_M.dims == () and float(ds.alpha_M) == 1.0   # fixed: a scalar coordinate
     peak = np.abs(ds.displacement).max("position").values   # normalised on a finer grid
     assert np.all(peak <= 1 + 1e-5) and np.all(peak > 0.98)
     # signs continuous across the family: the curve with the largest |tip| has its tip
@@ -35,6 +39,18 @@ def test_mode_shapes_dataset_round_trips_and_is_normalised(tmp_path):
     assert ds.s.values[0, 0] == 0 and ds.s.values[0, -1] == pytest.approx(2.0)
     for v in ds.variables.values():
         assert "units" in v.attrs and "long_name" in v.attrs
+
+
+def test_mode_shapes_of_a_joint_vary_have_one_dimension(tmp_path):
+    """Fig. 5's family (alpha_m1 = alpha_m2): the first parameter names the dimension, the
+    second is a coordinate along it."""
+    grid = dict(ONES, alpha_m1=np.array([0.5, 1.0, 5.0]), alpha_m2=np.array([0.5, 1.0, 5.0]),
+                chi=np.ones(3), alpha_M=np.ones(3), alpha_L=np.ones(3))
+    ds = reopen(figures.mode_shape_dataset(grid, varies=["alpha_m1", "alpha_m2"], n_modes=2,
+                                           n_points=21), tmp_path / "j.nc")
+    assert ds.displacement.dims == ("alpha_m1", "mode", "position")
+    assert ds.alpha_m2.dims == ("alpha_m1",) and list(ds.alpha_m2.values) == [0.5, 1.0, 5.0]
+    assert ds.beta_bar.sel(alpha_m1=5.0, mode=1) < ds.beta_bar.sel(alpha_m1=0.5, mode=1)
 
 
 def test_static_dataset_matches_fem_and_paper_beam_numbers(tmp_path):

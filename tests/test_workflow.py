@@ -150,8 +150,9 @@ def test_merged_study_and_report(built):
         assert ds.order.sel(direction="up").values.tolist() == [0, 1]
         assert ds.order.sel(direction="down").values.tolist() == [1, 0]
     with xr.open_dataset(built / "results" / "figures" / "shapes-figA.nc") as ds:
-        assert dict(ds.sizes) == {"curve": 2, "mode": 2, "position": 202}
-        assert list(ds.parameter_value.values) == [0.5, 2.0]
+        assert dict(ds.sizes) == {"chi": 2, "mode": 2, "position": 202}
+        assert list(ds.chi.values) == [0.5, 2.0]
+        assert ds.displacement.sel(chi=2.0, mode=1).dims == ("position",)
     manifest = (built / "results" / "snapshot" / "manifest.json").read_text()
     for name in ("figure.shapes-figA", "figure.static_deflection",
                  "figure.resonance-f8", "figure.resonance-f9", "figure.resonance-check",

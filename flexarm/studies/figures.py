@@ -14,11 +14,16 @@ import flexarm
 from flexarm.physics import fem, modal, orthogonality, shapes, static
 from flexarm.studies.io import PARAMETER_LONG_NAMES
 
-__all__ = ["continuum_difference", "mode_shape_dataset", "static_dataset"]
+__all__ = ["continuum_difference", "family_dim", "mode_shape_dataset", "static_dataset"]
 
 
 def _attrs(**extra):
     return {"flexarm_version": flexarm.__version__, **extra}
+
+
+def family_dim(ds):
+    """The dimension of a mode-shape dataset along which its curves run (the varied parameter)."""
+    return ds["displacement"].dims[0]
 
 
 def mode_shape_dataset(grid, *, varies, n_modes=4, n_points=101, model="published"):
@@ -38,10 +43,14 @@ def mode_shape_dataset(grid, *, varies, n_modes=4, n_points=101, model="publishe
     Returns
     -------
     xarray.Dataset
-        ``displacement`` (curve, mode, position) normalised as in
-        :mod:`flexarm.physics.shapes`, ``s`` (curve, position) = x / L1 along the arm,
-        ``link`` (position), ``beta_bar`` (curve, mode), ``joint`` (curve) = 1, the joint's
-        position, and ``parameter_value`` (curve), the varied value.
+        One dimension per family of curves, named after the varied parameter (``varies[0]``,
+        e.g. ``chi``), its values as the index, as in a study file; the other parameters
+        varied with it are coordinates along it, the fixed ones scalar coordinates.  So
+        ``ds.displacement.sel(chi=2.0, mode=2)`` is one drawn curve.  Variables:
+        ``displacement`` (<dim>, mode, position) normalised as in
+        :mod:`flexarm.physics.shapes`, ``s`` (<dim>, position) = x / L1 along the arm,
+        ``link`` (position), ``beta_bar`` (<dim>, mode), ``joint`` (<dim>) = 1, the joint's
+        position, and ``modal_mass`` (<dim>, mode).  :func:`family_dim` names the dimension.
     """
     p = {k: np.asarray(grid[k], dtype=float) for k in modal.PARAMETERS}
     sh = shapes.arm_shapes(**p, n_modes=n_modes, n_points=n_points, model=model)
@@ -52,32 +61,39 @@ def mode_shape_dataset(grid, *, varies, n_modes=4, n_points=101, model="publishe
         np.diag(orthogonality.mass_matrix(model=model, n_modes=n_modes,
                                           **{k: float(p[k][i]) for k in modal.PARAMETERS})[1])
         for i in range(len(values))]) * sh.scale**2
+    dim = varies[0]
     coords = {
-        "curve": ("curve", np.arange(len(values)), {"long_name": "curve index", "units": "1"}),
-        "parameter_value": ("curve", values, {"long_name": " = ".join(varies) + " (varied)",
-                                              "units": "1"}),
+        dim: (dim, values, {"long_name": PARAMETER_LONG_NAMES[dim] + (
+            "" if len(varies) == 1 else " (varied with " + ", ".join(varies[1:]) + ")"),
+                            "units": "1"}),
         "mode": ("mode", np.arange(1, n_modes + 1), {"long_name": "mode number", "units": "1"}),
         "position": ("position", np.arange(sh.position.shape[-1]),
                      {"long_name": "sample index along the arm", "units": "1"}),
     }
     for k in modal.PARAMETERS:
-        coords[k] = ("curve", p[k], {"long_name": PARAMETER_LONG_NAMES[k], "units": "1"})
+        attrs = {"long_name": PARAMETER_LONG_NAMES[k], "units": "1"}
+        if k == dim:
+            continue
+        if k in varies or np.any(p[k] != p[k][0]):
+            coords[k] = (dim, p[k], attrs)
+        else:
+            coords[k] = ((), float(p[k][0]), attrs)
     data = {
-        "displacement": (("curve", "mode", "position"), displacement,
+        "displacement": ((dim, "mode", "position"), displacement,
                          {"long_name": "transverse displacement w: W1 on link 1, W1(L1) + W2c "
                                        "on link 2, divided by max |w|, signs continuous "
                                        "across the family (shapes.align_signs)",
                           "units": "1"}),
-        "s": (("curve", "position"), sh.position,
+        "s": ((dim, "position"), sh.position,
               {"long_name": "position along the arm x / L1 (link 2 from 1 to 1 + alpha_L)",
                "units": "1"}),
         "link": ("position", sh.link, {"long_name": "link number", "units": "1"}),
-        "beta_bar": (("curve", "mode"), sh.beta_bar,
+        "beta_bar": ((dim, "mode"), sh.beta_bar,
                      {"long_name": "nondimensional eigenfrequency parameter beta L1",
                       "units": "1"}),
-        "joint": ("curve", np.ones_like(values), {"long_name": "joint position x / L1",
+        "joint": (dim, np.ones_like(values), {"long_name": "joint position x / L1",
                                                   "units": "1"}),
-        "modal_mass": (("curve", "mode"), mass,
+        "modal_mass": ((dim, "mode"), mass,
                        {"long_name": "modal mass of the drawn shape, int w^2 dm over the arm "
                                      "/ (rho1 A1 L1) (orthogonality.mass_matrix, physical)",
                         "units": "1"}),

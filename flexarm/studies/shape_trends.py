@@ -88,7 +88,7 @@ def shape_measures(ds):
     Returns a dict: ``values`` (curve,), ``tip`` {normalisation: (curve, mode)},
     ``spread`` (mode,), ``width`` (curve, mode), ``modes`` (mode numbers).
     """
-    values = np.asarray(ds["parameter_value"].values, dtype=float)
+    values = np.asarray(ds[ds["displacement"].dims[0]].values, dtype=float)
     order = np.argsort(values, kind="stable")
     w = np.asarray(ds["displacement"].values, dtype=float)[order]  # curve, mode, position
     s = np.asarray(ds["s"].values, dtype=float)[order]  # curve, position
@@ -161,7 +161,7 @@ def shape_trend_table(datasets, claims=SHAPE_CLAIMS):
     rows = []
     for claim in claims:
         for name, (vary, ds) in datasets.items():
-            if tuple(vary) != tuple(claim["vary"]) or ds.sizes.get("curve", 0) < 2:
+            if tuple(vary) != tuple(claim["vary"]) or ds["displacement"].shape[0] < 2:
                 continue
             m = shape_measures(ds)
             idx = [(int(n), int(np.nonzero(m["modes"] == n)[0][0])) for n in claim["modes"]

@@ -120,19 +120,20 @@ def plot_mode_shapes(ds, fig_cfg, out_path):
     fig, axes = plt.subplots(nrow, ncol, figsize=(7.2, 2.4 * nrow + 0.9), squeeze=False,
                              sharex=True, layout="constrained")
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    many = ds.sizes["curve"] > 1
+    family = ds["displacement"].dims[0]  # named after the varied parameter
+    many = ds.sizes[family] > 1
     link = ds.link.values
     handles = []
-    for i in range(ds.sizes["curve"]):
+    for i in range(ds.sizes[family]):
         handles.append(plt.Line2D([], [], color=colors[i % len(colors)], lw=1.6,
                                   label=f"{_label(fig_cfg['vary'])} = "
-                                        f"{float(ds.parameter_value[i]):g}"))
+                                        f"{float(ds[family][i]):g}"))
     for k in range(nrow * ncol):
         ax = axes.flat[k]
         if k >= n_modes:
             ax.axis("off")
             continue
-        for i in range(ds.sizes["curve"]):
+        for i in range(ds.sizes[family]):
             s = ds.s.values[i]
             w = ds.displacement.values[i, k]
             for j in (1, 2):

@@ -295,15 +295,16 @@ def static_context(ds, cfg, figure):
 def shapes_context(name, cfg, ds, figure):
     """Figs. 4-7: figure, the chosen values, and the roots whose shapes are drawn."""
     rows = []
-    for i in range(ds.sizes["curve"]):
-        rows.append({"value": f"{float(ds.parameter_value[i]):g}",
+    family = ds["displacement"].dims[0]  # named after the varied parameter
+    for i in range(ds.sizes[family]):
+        rows.append({"value": f"{float(ds[family][i]):g}",
                      "beta": [f"{x:.6f}" for x in ds.beta_bar.values[i]]})
     return {"id": name, "title": cfg["title"] or name, "caption": text_html(cfg["caption"]),
             "correction": text_html(cfg.get("correction")),
             "note": text_html(cfg["note"]), "figure": figure, "model": cfg["model"],
             "varies": " = ".join(symbol(p) for p in cfg["vary"]),
             "fixed": ", ".join(f"{symbol(p)} = {v:g}" for p, v in cfg["fixed"].items()),
-            "rows": rows, "n_modes": ds.sizes["mode"], "single": ds.sizes["curve"] == 1}
+            "rows": rows, "n_modes": ds.sizes["mode"], "single": ds.sizes[family] == 1}
 
 
 def continuum_context(items, figure, max_rows=None):
