@@ -8,7 +8,11 @@ run, jobs, the largest peak RSS of any job (Snakemake's ``benchmark:`` files), b
 ``flexarm diff`` of the snapshot against a copy of itself. A cost model
 ``CPU = c0 + c_point * points + c_job * jobs`` is fitted by least squares over the sizes.
 
-    python benchmarks/bench_scale.py [--sizes 10000 100000 1000000] [--keep]
+    python benchmarks/bench_scale.py [--sizes 10000 100000 1000000] [--models published ...]
+                                     [--keep]
+
+``--models published consistent continuum`` runs every model of the paper's config on the
+grid (the issue's bound: peak RSS of any job within 1 GB for 10^6 points, 6 modes, all models).
 """
 
 from __future__ import annotations
@@ -56,14 +60,14 @@ def child_run(cmd, cwd, check=True):
     return wall, cpu, rss, res
 
 
-def config(points):
+def config(points, models=("published",)):
     return {
         "studies": {
             "scale": {
                 "title": f"Scale benchmark, {points:,} points",
                 "vary": ["chi"],
                 "values": {"start": 0.25, "stop": 4.0, "num": points},
-                "models": ["published"],
+                "models": list(models),
                 "n_modes": 6,
             }
         },
@@ -95,10 +99,11 @@ def size_of(path):
     return sum(p.stat().st_size for p in path.rglob("*") if p.is_file())
 
 
-def bench(tmp, points):
+def bench(tmp, points, models=("published",)):
     wd = tmp / f"n{points}"
     subprocess.run(["git", "clone", "-q", str(ROOT), str(wd)], check=True)
-    (wd / "config" / "config.yaml").write_text(yaml.safe_dump(config(points), sort_keys=False))
+    cfg = yaml.safe_dump(config(points, models), sort_keys=False)
+    (wd / "config" / "config.yaml").write_text(cfg)
     if (wd / "report" / "reference").exists():  # the paper's: a diff against it is noise
         shutil.rmtree(wd / "report" / "reference")
     plan, plan_cpu, _, res = child_run([SNAKEMAKE, "-n", "--cores", "2"], wd)
@@ -139,15 +144,18 @@ def bench(tmp, points):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sizes", type=int, nargs="+", default=[10_000, 100_000, 1_000_000])
+    ap.add_argument("--models", nargs="+", default=["published"],
+                    choices=["published", "consistent", "continuum"])
     ap.add_argument("--keep", action="store_true", help="keep the temporary clones")
     args = ap.parse_args()
     tmp = Path(tempfile.mkdtemp(prefix="flexarm-scale-"))
-    print(f"machine: {os.cpu_count()} cores, load average before: "
+    print(f"models: {' '.join(args.models)}; machine: {os.cpu_count()} cores, "
+          "load average before: "
           f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     rows = []
     try:
         for n in args.sizes:
-            rows.append(bench(tmp, n))
+            rows.append(bench(tmp, n, args.models))
             r = rows[-1]
             print(f"{n:>9,} points: plan {r['plan_s']:.1f} s, run {r['wall_s']:.0f} s wall / "
                   f"{r['cpu_s']:.0f} s CPU, {r['jobs']} jobs, peak job RSS "
