@@ -243,3 +243,29 @@ def test_read_errors_name_the_file(tmp_path):
     (tmp_path / MANIFEST).write_text('{"format": "other"}')
     with pytest.raises(SnapshotError, match="'format' is 'other'"):
         read_snapshot(tmp_path)
+
+
+def test_large_variables_are_copied_and_summarised_one_block_at_a_time(tmp_path, monkeypatch):
+    """Above _SEPARATE_VALUES a variable is appended to the binary copy on its own and its
+    summary read in blocks: the file holds the same values and the summary the same figures
+    as when everything is done at once."""
+    import xarray as xr
+
+    from flexarm.regression import snapshot as S
+
+    rng = np.random.default_rng(3)
+    data = rng.normal(size=(2, 500, 3))
+    data[0, 7, 1] = np.nan
+    ds = xr.Dataset({"beta_bar": (("model", "chi", "mode"), data),
+                     "B2": (("model", "chi", "mode"), -data)},
+                    coords={"model": ["a", "b"], "chi": np.linspace(0, 1, 500),
+                            "mode": [1, 2, 3]})
+    S._write_binary(tmp_path / "whole.nc", ds)
+    whole = S.summary_text(ds)
+    monkeypatch.setattr(S, "_SEPARATE_VALUES", 100)      # both variables now "large"
+    S._write_binary(tmp_path / "blocks.nc", ds)
+    blocks = S.summary_text(ds)
+    with xr.open_dataset(tmp_path / "whole.nc") as a, xr.open_dataset(tmp_path / "blocks.nc") as b:
+        xr.testing.assert_identical(a.load(), b.load())
+        np.testing.assert_array_equal(b.beta_bar.values, data)
+    assert blocks == whole

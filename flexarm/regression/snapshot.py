@@ -67,6 +67,7 @@ import csv
 import hashlib
 import io
 import json
+import math
 import os
 import re
 from dataclasses import dataclass, field
@@ -367,6 +368,12 @@ def _binary_copy(ds: xr.Dataset) -> xr.Dataset:
     return out
 
 
+#: A variable of more values than this is copied into a binary snapshot on its own, after the
+#: rest, so that a job holds one such variable at a time (xarray's writer reads every variable
+#: of a dataset whole before writing).
+_SEPARATE_VALUES = 1 << 20
+
+
 def _write_binary(path: Path, ds: xr.Dataset) -> None:
     copy = _binary_copy(ds)
     encoding = {
@@ -374,11 +381,44 @@ def _write_binary(path: Path, ds: xr.Dataset) -> None:
         for name, var in copy.variables.items()
         if var.ndim and var.dtype.kind in "fiub" and name not in copy.dims
     }
+    big = [n for n in copy.data_vars if copy[n].size > _SEPARATE_VALUES]
     with replacing(path) as tmp:
-        copy.to_netcdf(tmp, engine="netcdf4", encoding=encoding)
+        first = copy.drop_vars(big)
+        first.to_netcdf(tmp, engine="netcdf4",
+                        encoding={n: e for n, e in encoding.items() if n in first.variables})
+        for name in big:   # appended one at a time: memory of one variable, not the dataset
+            one = xr.Dataset({name: copy[name].variable})
+            one.to_netcdf(tmp, mode="a", engine="netcdf4", encoding={name: encoding[name]})
 
 
 SUMMARY_COLUMNS = ("name", "dims", "shape", "count", "nan", "min", "max", "mean")
+
+
+def _summary_stats(var: xr.Variable) -> list[str]:
+    """NaN count, min, max and mean of a numeric variable, read in blocks along its
+    longest dimension (a large variable is never in memory whole); the mean is the exact sum
+    (math.fsum of the blocks' exact sums) over the count, so it does not depend on the block
+    size."""
+    if var.ndim == 0 or var.size <= _SEPARATE_VALUES:
+        blocks = [np.asarray(var.values, dtype=float).ravel()]
+    else:  # blocks along the longest dimension
+        dim = var.dims[int(np.argmax(var.shape))]
+        n = var.sizes[dim]
+        step = max(1, _SEPARATE_VALUES // max(1, var.size // n))
+        blocks = (np.asarray(var.isel({dim: slice(i, i + step)}).values, dtype=float).ravel()
+                  for i in range(0, n, step))
+    nan = count = 0
+    lo, hi, sums = np.inf, -np.inf, []
+    for values in blocks:
+        finite = values[np.isfinite(values)]
+        nan += int(np.isnan(values).sum())
+        if finite.size:
+            count += finite.size
+            lo, hi = min(lo, float(finite.min())), max(hi, float(finite.max()))
+            sums.append(math.fsum(finite))
+    if not count:
+        return [str(nan), "", "", ""]
+    return [str(nan), repr(lo), repr(hi), repr(math.fsum(sums) / count)]
 
 
 def summary_text(ds: xr.Dataset) -> str:
@@ -397,12 +437,7 @@ def summary_text(ds: xr.Dataset) -> str:
         shape = "x".join(str(ds.sizes[d]) for d in dims) or "1"
         row = [name, " ".join(dims), shape, str(var.size), "", "", "", ""]
         if var.dtype.kind in "fiub":
-            values = np.asarray(var.values, dtype=float).ravel()
-            finite = values[np.isfinite(values)]
-            row[4] = str(int(np.isnan(values).sum()))
-            if finite.size:
-                row[5:] = [repr(float(finite.min())), repr(float(finite.max())),
-                           repr(float(np.mean(finite)))]
+            row[4:] = _summary_stats(var)
         rows.append(row)
     return _csv_text(list(SUMMARY_COLUMNS), rows)
 
