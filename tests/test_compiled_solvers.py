@@ -15,22 +15,9 @@ import sys
 
 import numpy as np
 import pytest
+from _sampling import log_uniform_points
 
 from flexarm.physics import continuum, modal
-
-
-def log_uniform_points(n, seed, domain, names=modal.PARAMETERS, zero_fraction=0.2):
-    """n points log-uniform over the box ``domain`` (as tests/test_solver_domain.py)."""
-    rng = np.random.default_rng(seed)
-    out = {}
-    for k in names:
-        lo, hi = domain[k]
-        a = np.log10(lo) if lo > 0 else -3.0
-        v = 10.0 ** rng.uniform(a, np.log10(hi), n)
-        if lo == 0:
-            v[rng.random(n) < zero_fraction] = 0.0
-        out[k] = v
-    return out
 
 
 def _both(module, fn):

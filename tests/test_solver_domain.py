@@ -9,6 +9,7 @@ import re
 
 import numpy as np
 import pytest
+from _sampling import log_uniform_points
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -21,19 +22,6 @@ pytestmark = pytest.mark.usefixtures("compiled_solvers")
 MODELS = modal.MODELS
 
 
-def log_uniform_points(n, seed, domain, names=modal.PARAMETERS, zero_fraction=0.2):
-    """n points log-uniform over the box ``domain`` (a mass range starting at 0 is drawn
-    log-uniform from 1e-3 and set to 0 in ``zero_fraction`` of the points)."""
-    rng = np.random.default_rng(seed)
-    out = {}
-    for k in names:
-        lo, hi = domain[k]
-        a = np.log10(lo) if lo > 0 else -3.0
-        v = 10.0 ** rng.uniform(a, np.log10(hi), n)
-        if lo == 0:
-            v[rng.random(n) < zero_fraction] = 0.0
-        out[k] = v
-    return out
 
 
 def dense_sign_changes(p, model, top, fine=30):
