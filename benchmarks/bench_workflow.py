@@ -40,11 +40,11 @@ SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
 
 #: Phase of each rule (the rule's log is logs/<rule>/... or logs/<rule>.log).
 PHASES = {
-    "solve": ("solve_chunk", "merge_study", "compare_study"),
-    "figures": ("mode_shapes", "static_deflection", "resonance_figure", "figure_data"),
+    "solve": ("solve_chunk", "study", "study_with_table"),
+    "figures": ("mode_shapes", "static_deflection", "resonance_figures", "assumptions"),
     "integrate": ("resonance_sweep", "resonance_check"),
     "plot": ("plot_",),
-    "render": ("snapshot", "diff_reference", "report", "diff"),
+    "render": ("report", "diff"),
 }
 
 
@@ -130,7 +130,7 @@ def planned(wd):
     for line in out.splitlines():
         if line.startswith(("rule ", "localrule ")):
             rule = line.split()[1].rstrip(":")
-            if rule in ("report", "all", "snapshot", "diff_reference"):
+            if rule in ("report", "all"):
                 jobs.append((rule, ""))
         elif line.strip().startswith("wildcards:") and rule:
             jobs.append((rule, line.split(":", 1)[1].strip()))

@@ -14,13 +14,10 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
 #: Rules that run on the submit host (localrules), and the groups of the rest.
-LOCAL = {"plot_study", "plot_mode_shapes", "plot_static", "plot_continuum", "plot_resonance",
-         "plot_resonance_check", "snapshot", "diff_reference", "report", "all"}
-GROUPS = {"solve_chunk": "solve", "merge_study": "study", "compare_study": "study",
-          "mode_shapes": "figures", "static_deflection": "figures",
-          "resonance_figure": "figures", "orthogonality": "figures",
-          "resonance_normalisations": "figures", "resonance_eq33": "figures",
-          "resonance_sweep": "sweep", "resonance_check": "sweep"}
+LOCAL = {"plot_continuum", "report", "all"}
+GROUPS = {"solve_chunk": "solve", "study_with_table": "study", "mode_shapes": "figures",
+          "static_deflection": "figures", "resonance_figures": "figures",
+          "assumptions": "figures", "resonance_sweep": "sweep", "resonance_check": "sweep"}
 
 
 def _workdir(path):

@@ -31,19 +31,16 @@ PROGRAMS = ("munged", "mungekey", "mariadb-install-db", "mariadbd", "slurmdbd", 
 APT = "apt-get install slurm-wlm slurmdbd munge mariadb-server"
 
 # The pinned config's computing jobs: 6 solver chunks (6 points, 3 per job, 3 models), the
-# study's merge and comparison, the figure datasets (1 mode-shape, the static deflection, 1
-# frequency response, and the assumptions' orthogonality, normalisations and eq. 33),
-# 4 sweep chunks (2 per direction) and the check; in four group jobs (profiles/slurm:
-# group-components): solve, study, figures, sweep.
-COMPUTING = {"solve_chunk": 6, "merge_study": 1, "compare_study": 1, "mode_shapes": 1,
-             "static_deflection": 1, "resonance_figure": 1, "orthogonality": 1,
-             "resonance_normalisations": 1, "resonance_eq33": 1, "resonance_sweep": 4,
+# study's merge, comparison and figure, the figures (mode shapes, static deflection,
+# frequency responses: a job each) and the assumptions (orthogonality, normalisations and
+# eq. 33: one job), 4 sweep chunks (2 per direction) and the check; in four group jobs
+# (profiles/slurm: group-components): solve, study, figures, sweep.
+COMPUTING = {"solve_chunk": 6, "study_with_table": 1, "mode_shapes": 1, "static_deflection": 1,
+             "resonance_figures": 1, "assumptions": 1, "resonance_sweep": 4,
              "resonance_check": 1}
 GROUPS = ["figures", "solve", "study", "sweep"]
 # What runs on the submit host (localrules).
-LOCAL = {"plot_study": 1, "plot_mode_shapes": 1, "plot_static": 1, "plot_continuum": 1,
-         "plot_resonance": 1, "plot_resonance_check": 1, "snapshot": 1, "diff_reference": 1,
-         "report": 1, "all": 1}
+LOCAL = {"plot_continuum": 1, "report": 1, "all": 1}
 
 pytestmark = [pytest.mark.slow, pytest.mark.slurm]
 

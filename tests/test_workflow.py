@@ -71,11 +71,15 @@ def test_grid_is_split_into_chunks_per_model(built):
     assert chunks == ["map/continuum/0000.nc", "map/continuum/0001.nc",
                       "map/published/0000.nc", "map/published/0001.nc",
                       "sweep/published/0000.nc", "sweep/published/0001.nc",
-                      "sweep/published/0002.nc", "table3/consistent/0000.nc",
-                      "table3/continuum/0000.nc", "table3/published/0000.nc"]
+                      "sweep/published/0002.nc"]   # table3: one job's worth, below
     assert not list((built / "results").rglob("*.tmp"))
-    for log in ("solve_chunk/sweep/published/0002.log", "merge_study/sweep.log", "report.log"):
+    for log in ("solve_chunk/sweep/published/0002.log", "study/sweep.log", "report.log"):
         assert (built / "logs" / log).exists()
+    # a study of one chunk (6 points x 3 models) is solved, merged, compared and drawn by
+    # one job; the larger ones merge their solver jobs' files
+    assert "published, consistent, continuum x chi 6, solved here" in \
+        (built / "logs" / "study" / "table3.log").read_text()
+    assert "3 chunk files" in (built / "logs" / "study" / "sweep.log").read_text()
 
 
 @pytest.mark.slow
@@ -135,7 +139,8 @@ def test_merged_study_and_report(built):
         assert f'href="{href}"' in html, href
         assert (built / "results" / "report" / href).exists(), href
     # the workflow ran outside its repository: the code is named, relative to it, not linked
-    assert '<span class="trace-rule">rule merge_study</span>' in html
+    assert '<span class="trace-rule">rule study_with_table</span>' in html   # table3
+    assert '<span class="trace-rule">rule solve_chunk</span>' in html        # sweep, map
     assert '<span class="trace-script">workflow/scripts/mode_shapes.py</span>' in html
     # long tables folded, closed, with a summary first
     assert '<details class="table" id="table3-table">' in html
@@ -209,8 +214,10 @@ def test_rerun_is_noop(built):
 
 
 @pytest.mark.slow
-def test_interrupted_run_is_completed_by_a_rerun(tmp_path):
-    """Half the work done (as after an interrupted run): the rerun does exactly the rest."""
+def test_interrupted_run_is_completed_by_a_rerun_and_equals_a_clean_run(built, tmp_path):
+    """Half the work done (as after an interrupted run): the rerun does exactly the rest and
+    ends where the clean run `built` ended: snapshot files and SVG figures byte-identical,
+    HTML identical outside the provenance block."""
     wd = make_workdir(tmp_path, SMALL)
     part = snakemake(wd, "results/chunks/sweep/published/0000.nc")
     assert part.returncode == 0
@@ -220,6 +227,17 @@ def test_interrupted_run_is_completed_by_a_rerun(tmp_path):
     assert snakemake(wd).returncode == 0
     assert (wd / "results" / "report" / "index.html").exists()
     assert planned_jobs(wd) == []
+    for sub in ("snapshot", "report/figures"):
+        a = sorted(p.name for p in (built / "results" / sub).iterdir())
+        b = sorted(p.name for p in (wd / "results" / sub).iterdir())
+        assert a == b and a
+        for name in a:
+            assert (built / "results" / sub / name).read_bytes() == \
+                (wd / "results" / sub / name).read_bytes(), f"{sub}/{name} differs"
+    for page in ("index.html", "changes.html"):
+        a = (built / "results" / "report" / page).read_text()
+        b = (wd / "results" / "report" / page).read_text()
+        assert strip_provenance(a) == strip_provenance(b) if page == "index.html" else a == b
 
 
 @pytest.mark.slow
@@ -231,7 +249,7 @@ def test_editing_one_study_reruns_only_that_study(built, tmp_path):
     (wd / "config" / "config.yaml").write_text(yaml.safe_dump(cfg, sort_keys=False))
     jobs = planned_jobs(wd)
     rules = {r for r, _ in jobs}
-    assert {"solve_chunk", "merge_study", "plot_study", "report"} <= rules
+    assert {"solve_chunk", "study", "report"} <= rules
     assert all("table3" not in w for _, w in jobs), jobs
 
 
@@ -264,24 +282,6 @@ def strip_provenance(html):
 
 
 @pytest.mark.slow
-def test_two_clean_runs_give_identical_outputs(built, tmp_path):
-    """Snapshot files and SVG figures byte-identical; HTML identical outside provenance."""
-    wd = make_workdir(tmp_path, SMALL)
-    assert snakemake(wd).returncode == 0
-    for sub in ("snapshot", "report/figures"):
-        a = sorted(p.name for p in (built / "results" / sub).iterdir())
-        b = sorted(p.name for p in (wd / "results" / sub).iterdir())
-        assert a == b and a
-        for name in a:
-            assert (built / "results" / sub / name).read_bytes() == \
-                (wd / "results" / sub / name).read_bytes(), f"{sub}/{name} differs"
-    for page in ("index.html", "changes.html"):
-        a = (built / "results" / "report" / page).read_text()
-        b = (wd / "results" / "report" / page).read_text()
-        assert strip_provenance(a) == strip_provenance(b) if page == "index.html" else a == b
-
-
-@pytest.mark.slow
 def test_changes_page_against_a_reference(built, tmp_path):
     wd = tmp_path / "copy"
     shutil.copytree(built, wd, symlinks=True)
@@ -308,7 +308,7 @@ def test_changes_page_against_a_reference(built, tmp_path):
                          cwd=wd, capture_output=True, text=True)
     assert res.returncode == 0
     assert snakemake(wd, "diff").returncode == 0
-    assert snakemake(wd, "--forcerun", "diff_reference").returncode == 0
+    assert snakemake(wd, "--forcerun", "report").returncode == 0
     page = (wd / "results" / "report" / "changes.html").read_text()
     assert "diff-pass" in page and "within tolerance" in page
 

@@ -74,7 +74,6 @@ from fractions import Fraction
 from math import factorial
 
 import numpy as np
-from scipy.optimize import elementwise
 
 from flexarm.physics import modal
 
@@ -426,6 +425,8 @@ def _chain_eigenvalues(chain, n_modes, lower=None):
         def f(x, *args):
             ch = [np.stack(args[m * nmem : (m + 1) * nmem], -1) for m in range(len(_FIELDS))]
             return _chain_function(x, ch)
+
+        from scipy.optimize import elementwise  # here: a config check needs only DOMAIN
 
         res = elementwise.find_root(
             f,

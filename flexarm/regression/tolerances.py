@@ -41,8 +41,6 @@ from typing import Any
 
 import yaml
 
-from flexarm.regression.snapshot import SnapshotError
-
 __all__ = [
     "DEFAULT_ATOL",
     "DEFAULT_RTOL",
@@ -135,6 +133,9 @@ def load_tolerances(path: str | os.PathLike) -> dict:
         When the file is missing, is not YAML, or its mapping is invalid; the message
         names the file and the key.
     """
+    # imported here: the workflow's config check reads tolerances without loading xarray
+    from flexarm.regression.snapshot import SnapshotError
+
     path = Path(path)
     try:
         data = yaml.safe_load(path.read_text(encoding="utf-8"))

@@ -10,7 +10,6 @@ computed row it is compared with; it is data, not a special case in code.
 from __future__ import annotations
 
 import numpy as np
-import xarray as xr
 
 from flexarm.studies.data import ERRATA, PUBLISHED_TABLES, read_yaml
 
@@ -117,6 +116,8 @@ def compare_study(ds, printed, *, table, errata=(), tolerance=1e-4):
                        {"long_name": f"|difference| <= {tolerance:g}", "units": "1"}),
     }
     attrs = {"table": table, "tolerance": tolerance, "caption": printed.get("caption", "")}
+    import xarray as xr  # here: the workflow's config check loads the tables without it
+
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 

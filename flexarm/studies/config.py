@@ -22,7 +22,7 @@ import yaml
 
 from flexarm.physics.modal import PARAMETERS
 from flexarm.regression.tolerances import validate_tolerances
-from flexarm.studies.data import CONFIG_SCHEMA, read_yaml
+from flexarm.studies.data import CONFIG_SCHEMA, YAML_LOADER, read_yaml
 from flexarm.studies.grid import axis_size, axis_values, chunk_bounds, grid_of, points_per_job
 
 __all__ = [
@@ -220,6 +220,15 @@ def _check_value(key, name, value):
     lo, words = _domain(name)
     if (lo is not None and value < lo) or (lo is None and value <= 0):
         raise ConfigError(f"{key}: value {value!r} is not allowed for {name}; allowed: {words}")
+
+
+def validate_checked(cfg, schema=None):
+    """Check a config that :func:`check` returned (defaults filled) against the schema
+    once more; raises :class:`ConfigError` naming the first key that breaks it."""
+    schema = load_schema() if schema is None else schema
+    err = next(iter(jsonschema.Draft202012Validator(schema).iter_errors(cfg)), None)
+    if err is not None:
+        raise _schema_error(err)
 
 
 def check(config, schema=None, *, published=None):
@@ -587,7 +596,7 @@ def check_unique_keys(paths):
     """
     for path in paths:
         with open(path) as fh:
-            found = _duplicate_key(yaml.compose(fh, Loader=yaml.SafeLoader), "config")
+            found = _duplicate_key(yaml.compose(fh, Loader=YAML_LOADER), "config")
         if found:
             where, key, first, line = found
             raise ConfigError(f"{where}.{key}: key {key!r} is given twice ({path}, lines {first} "

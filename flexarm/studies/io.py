@@ -23,6 +23,7 @@ netCDF4: its memory does not grow with the grid.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import tempfile
 import time
@@ -271,7 +272,8 @@ def merge_study(chunks, grid: Grid, out_path, *, study, title="", log=None):
     Parameters
     ----------
     chunks : dict
-        Model name -> chunk files (:func:`chunk_dataset`), in any order; together they
+        Model name -> chunk files or chunk datasets (:func:`chunk_dataset`; a small study
+        is solved in its study job and merged from memory), in any order; together they
         must cover every point of ``grid`` once per model.
     grid : flexarm.studies.grid.Grid
         The study's grid (dimensions, coordinates, fixed parameters).
@@ -288,12 +290,14 @@ def merge_study(chunks, grid: Grid, out_path, *, study, title="", log=None):
         ``out_path``.
     """
     models = sorted(chunks, key=lambda m: eigen.ALL_MODELS.index(m))
-    with open_dataset(next(iter(chunks.values()))[0]) as first:
+    with _open_chunk(next(iter(chunks.values()))[0]) as first:
         n_modes = first.sizes["mode"]
     shape = (len(models), *grid.shape, n_modes)
     out_path = Path(out_path)
-    history = f"flexarm solve_chunk ({len(next(iter(chunks.values())))} chunks per model), " \
-        "flexarm merge_study"
+    per_model = next(iter(chunks.values()))
+    history = ("flexarm chunk_dataset, merge_study (solved in the study's job)"
+               if isinstance(per_model[0], xr.Dataset) else
+               f"flexarm solve_chunk ({len(per_model)} chunks per model), flexarm merge_study")
     attrs = cf_attributes(title or study, history, models, study=study,
                           grid_hash=grid.spec_hash(), flexarm_version=flexarm.__version__)
     with replacing(out_path) as tmp:
@@ -333,13 +337,20 @@ def merge_study(chunks, grid: Grid, out_path, *, study, title="", log=None):
     return out_path
 
 
+def _open_chunk(chunk):
+    """A chunk file, opened (and closed after use), or a chunk dataset as it is."""
+    return contextlib.nullcontext(chunk) if isinstance(chunk, xr.Dataset) else open_dataset(chunk)
+
+
 def _stream(chunks, models, grid, n_modes, out, log):
     total, done = grid.size * len(models), 0
     t0 = last = time.monotonic()
     for m, model in enumerate(models):
         covered = np.zeros(grid.size, dtype=bool) if grid.size <= 10**8 else None
         for path in chunks[model]:
-            with open_dataset(path) as ch:
+            with _open_chunk(path) as ch:
+                if isinstance(path, xr.Dataset):  # named in the messages below
+                    path = ch.attrs.get("title", "a chunk dataset")
                 if ch.attrs.get("grid_hash") != grid.spec_hash() or ch.attrs.get("model") != model:
                     raise ValueError(f"{path}: a chunk of another grid or model "
                                      f"({ch.attrs.get('model')}, grid "

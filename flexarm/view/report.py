@@ -20,7 +20,6 @@ import numpy as np
 
 import flexarm
 from flexarm.regression.files import atomic_write
-from flexarm.studies.compare import table_dim
 from flexarm.view.mathtext import math_html, symbol_html, text_html
 
 __all__ = [
@@ -136,6 +135,8 @@ def study_context(name, study_cfg, ds, cmp=None, figure=None, max_rows=None):
     n_modes = ds.sizes["mode"]
     printed_at, keep = {}, []
     if cmp is not None:
+        from flexarm.studies.compare import table_dim
+
         tdim = table_dim(cmp)
         for i in range(cmp.sizes[tdim]):
             printed_at.setdefault(float(cmp[tdim][i]), []).append(i)

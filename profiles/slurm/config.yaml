@@ -43,30 +43,31 @@ retries: 1
 # first attempt they equal what the rules declare (workflow/rules/*.smk, measured: README
 # "Running on a SLURM cluster"; tests/test_profiles.py checks that they agree), so edit here
 # for your site's nodes: e.g. `runtime: "5 * attempt"`. The rules whose needs grow with a
-# chunk, a study or a sweep (solve_chunk: mem_mb and runtime; merge_study: mem_mb;
-# resonance_sweep: runtime, by `sigmas_per_job`) compute them in
-# workflow/rules/common.smk, already times `attempt`; override them here with a constant if
-# your site needs one (e.g. `solve_chunk: {mem_mb: 4000}`).
+# chunk, a study or a sweep (solve_chunk: mem_mb and runtime; study and study_with_table:
+# mem_mb and runtime, with the points they solve themselves; resonance_sweep: runtime, by
+# `sigmas_per_job`) compute them in workflow/rules/common.smk, already times `attempt`;
+# override them here with a constant if your site needs one (e.g. `solve_chunk: {mem_mb:
+# 4000}`).
 set-resources:
-  merge_study: {runtime: "1 * attempt"}
-  compare_study: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
   mode_shapes: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
   static_deflection: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
-  resonance_figure: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
-  orthogonality: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
-  resonance_normalisations: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
-  resonance_eq33: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
+  resonance_figures: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
+  assumptions: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
   resonance_sweep: {mem_mb: "600 * attempt"}
   resonance_check: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
 
 # Short jobs travel together, so a run pays a few queue waits, not one per second of work.
 # A group job holds this many connected pieces of the job graph (group-components):
-#   solve    solver chunks (results/chunks/): 50 per submission, ~2 CPU-minutes
-#   study    a study's merge + comparison with the print: 10 studies per submission
-#   figures  figure datasets (Figs. 3-15) and the assumptions (orthogonality, normalisations,
-#            eq. 33): 20 per submission
+#   solve    solver chunks (results/chunks/) of the larger studies: 50 per submission,
+#            ~2 CPU-minutes
+#   study    studies (solved in the job when small; else the merge of their chunks), each
+#            compared with its print and drawn: 10 studies per submission
+#   figures  the figure datasets and figures (mode shapes, static deflection, frequency
+#            responses) and the assumptions (orthogonality, normalisations, eq. 33): one
+#            submission
 #   sweep    the numerical check's sweep chain up and down and the check: one piece
-# The paper's config becomes four SLURM jobs this way (44 without groups).
+# The paper's config becomes three SLURM jobs this way (its studies are all small, so no
+# solve group; 10 jobs without groups).
 group-components:
   solve: 50
   study: 10

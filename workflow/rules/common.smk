@@ -6,7 +6,6 @@ from pathlib import Path
 
 import numpy as np
 
-from snakemake.utils import validate
 from snakemake_interface_executor_plugins.settings import ExecMode
 
 from flexarm.studies import config as fxconfig
@@ -32,11 +31,12 @@ try:
         _schema,
         published=fxconfig.load_data_file(_checked, "published_tables", load_published),
     )
+    # the checked config against the schema once more (numbers are numbers); without
+    # filling defaults again: the check dropped a varied parameter's default from `fixed`,
+    # which must stay dropped
+    fxconfig.validate_checked(CFG, _schema)
 except fxconfig.ConfigError as exc:
     raise WorkflowError(f"Invalid configuration: {exc}") from None
-# the checked config against the schema (numbers are numbers); without filling defaults
-# again: the check dropped a varied parameter's default from `fixed`, which must stay dropped
-validate(CFG, schema="../schemas/config.schema.yaml", set_default=False)
 
 CONFIG_HASH = fxconfig.config_hash(CFG)
 STUDIES = list(CFG["studies"])  # config order: the report follows it
@@ -65,13 +65,39 @@ def chunk_params(wildcards):
     }
 
 
+#: A study of at most this many points in all (grid points times models) whose grid fits
+#: in one chunk is solved inside its study job, which then also merges, compares and plots
+#: it: one process instead of one per model plus the merge (each Python process costs
+#: about a CPU second of start-up; solving 5,000 points of the continuum model about 1.3).
+#: A larger study fans out to solver jobs, one per chunk and model.
+INLINE_POINTS = 5000
+
+
+def solved_in_study_job(study):
+    s = CFG["studies"][study]
+    return len(CHUNKS[study]) == 1 and CHUNKS[study][0][1] * len(s["models"]) <= INLINE_POINTS
+
+
 def study_chunks(wildcards):
+    """The chunk files a study job merges (none when it solves the study itself)."""
+    if solved_in_study_job(wildcards.study):
+        return []
     study = CFG["studies"][wildcards.study]
     return [
         f"results/chunks/{wildcards.study}/{model}/{i:04d}.nc"
         for model in study["models"]
         for i in range(len(CHUNKS[wildcards.study]))
     ]
+
+
+def _names_pattern(names):
+    """A wildcard constraint matching exactly these study names (none: matches nothing)."""
+    return "|".join(names) if names else "(?!x)x"
+
+
+#: The two study rules (rules/eigen.smk): with a printed table to compare with, or without.
+PRINTED_STUDIES = _names_pattern([s for s in STUDIES if CFG["studies"][s]["published"]])
+UNPRINTED_STUDIES = _names_pattern([s for s in STUDIES if not CFG["studies"][s]["published"]])
 
 
 # Hashes of the flexarm sources a rule depends on (Snakemake tracks only the scripts'
@@ -83,6 +109,21 @@ CODE_HASH = source_hash(COMPUTING)  # flexarm/__init__.py, physics/, studies/
 REPO = Path(workflow.basedir).parent
 GIT_COMMIT = git_commit(REPO)  # the report reruns when it changes (provenance)
 VIEW_HASH = source_hash()
+
+#: The parameters of the two study rules (rules/eigen.smk): the job solves (when the study
+#: is small), compares and draws, so it carries the hash of all of flexarm.
+STUDY_PARAMS = {
+    "code": VIEW_HASH,
+    "grid": lambda w: grid_spec(w.study),
+    "solve_here": lambda w: (
+        CFG["studies"][w.study]["models"] if solved_in_study_job(w.study) else []
+    ),
+    "n_modes": lambda w: CFG["studies"][w.study]["n_modes"],
+    "title": lambda w: CFG["studies"][w.study]["title"] or w.study,
+    "study": lambda w: CFG["studies"][w.study],
+    "caption": lambda w: caption_rst(CFG["studies"][w.study]["caption"]),
+    "correction": lambda w: caption_rst(CFG["studies"][w.study]["correction"]),
+}
 
 
 # --- resources ---------------------------------------------------------------------------
@@ -115,11 +156,19 @@ def study_mem_mb(wildcards, attempt):
     """Merging held a study 2.6 times (measured, 100,000 points x 2 models): 3 times. The
     merge now streams chunk by chunk (benchmarks/bench_scale.py: no job of a 10^6-point
     study above 644 MB), so this is an upper bound; the grid's size comes from the chunk
-    ranges, without building the grid."""
+    ranges, without building the grid. A study solved in its job adds what solving needs."""
     study = CFG["studies"][wildcards.study]
     n_points = CHUNKS[wildcards.study][-1][1]
     data_mb = n_points * len(study["models"]) * study["n_modes"] * 5 * 8 / 1e6
-    return (JOB_MB + 200 + int(3 * data_mb)) * attempt
+    solve_mb = 300 + n_points // 50 if solved_in_study_job(wildcards.study) else 0
+    return (JOB_MB + 200 + solve_mb + int(3 * data_mb)) * attempt
+
+
+def study_runtime(wildcards, attempt):
+    """Merge, comparison and figure: 3-5 CPU seconds measured for the paper's studies; a
+    minute, and one more per 25,000 points solved in the job (as solve_runtime)."""
+    solved = CHUNKS[wildcards.study][-1][1] if solved_in_study_job(wildcards.study) else 0
+    return (1 + solved // 25000) * attempt
 
 
 # --- figures -----------------------------------------------------------------------------
@@ -258,46 +307,44 @@ def trace_items():
 
     out = {}
     for s in STUDIES:
+        made_by = "study_with_table" if CFG["studies"][s]["published"] else "study"
         path = f"results/studies/{s}.nc"
-        out[f"study:{s}"] = [data("merge_study", path), _made_by("solve_chunk")]
+        out[f"study:{s}"] = [data(made_by, path)]
+        if not solved_in_study_job(s):
+            out[f"study:{s}"].append(_made_by("solve_chunk"))
         if CFG["studies"][s]["published"]:
-            out[f"study:{s}"].append(data("compare_study", f"results/tables/{s}.nc"))
-        out[f"study:{s}"].append(_made_by("plot_study"))
+            out[f"study:{s}"].append(data(made_by, f"results/tables/{s}.nc"))
     for f in SHAPE_FIGURES:
-        out[f"shapes:{f}"] = [
-            data("mode_shapes", f"results/figures/shapes-{f}.nc"),
-            _made_by("plot_mode_shapes"),
-        ]
+        out[f"shapes:{f}"] = [data("mode_shapes", f"results/figures/shapes-{f}.nc")]
     out["shape_trends"] = [
         data("mode_shapes", f"results/figures/shapes-{f}.nc") for f in SHAPE_FIGURES
     ] + [_made_by("report")]
-    out["static"] = [
-        data("static_deflection", "results/figures/static_deflection.nc"),
-        _made_by("plot_static"),
+    out["static"] = [data("static_deflection", "results/figures/static_deflection.nc")]
+    out["continuum"] = [
+        data(
+            "study_with_table" if CFG["studies"][s]["published"] else "study",
+            f"results/studies/{s}.nc",
+        )
+        for s in CONTINUUM_STUDIES
     ]
-    out["continuum"] = [data("merge_study", f"results/studies/{s}.nc") for s in CONTINUUM_STUDIES]
     out["continuum"].append(_made_by("plot_continuum"))
     for f in RES_FIGURES:
-        out[f"resonance:{f}"] = [
-            data("resonance_figure", f"results/figures/resonance-{f}.nc"),
-            _made_by("plot_resonance"),
-        ]
+        out[f"resonance:{f}"] = [data("resonance_figures", f"results/figures/resonance-{f}.nc")]
     out["trends"] = [
-        data("resonance_figure", f"results/figures/resonance-{f}.nc") for f in RES_FIGURES
+        data("resonance_figures", f"results/figures/resonance-{f}.nc") for f in RES_FIGURES
     ] + [_made_by("report")]
     if CHECK["enabled"]:
         out["check"] = [
             data("resonance_check", "results/figures/resonance-check.nc"),
             data("resonance_check", "results/figures/resonance-check-curve.nc"),
             _made_by("resonance_sweep"),
-            _made_by("plot_resonance_check"),
         ]
-    for key, rule_name, name in (
-        ("orthogonality", "orthogonality", "figure.orthogonality"),
-        ("normalisation", "resonance_normalisations", "figure.resonance-normalisations"),
-        ("eq33", "resonance_eq33", "figure.resonance-eq33"),
+    for key, name in (
+        ("orthogonality", "figure.orthogonality"),
+        ("normalisation", "figure.resonance-normalisations"),
+        ("eq33", "figure.resonance-eq33"),
     ):
-        out[key] = [data(rule_name, ASSUMPTIONS[name])]
+        out[key] = [data("assumptions", ASSUMPTIONS[name])]
     return out
 
 
@@ -306,6 +353,15 @@ def caption_rst(text):
     from flexarm.view.mathtext import rst
 
     return rst(text)
+
+
+def figure_caption(fig):
+    """Title, caption and correction of a figure's config, for a rule's report caption."""
+    return {
+        "title": fig["title"],
+        "caption": caption_rst(fig["caption"]),
+        "correction": caption_rst(fig["correction"]),
+    }
 
 
 def print_headline():

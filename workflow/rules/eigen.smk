@@ -1,5 +1,7 @@
-# Eigenvalue studies: grid chunks -> solver jobs -> one merged dataset per study
-# -> a comparison dataset against the printed table.
+# Eigenvalue studies. A small study (one job's worth of points, INLINE_POINTS in
+# common.smk) is one job: solve, merge into the parameter-indexed dataset, compare with the
+# printed table, plot. A larger one fans out to solver jobs (one per chunk of the grid and
+# model) whose files its study job merges.
 
 
 rule solve_chunk:
@@ -25,49 +27,65 @@ rule solve_chunk:
         "../scripts/solve_chunk.py"
 
 
-rule merge_study:
+rule study_with_table:
+    """A study with a printed table (config: `published`): its dataset, the comparison
+    with the print, its figure."""
     input:
-        study_chunks,
+        chunks=study_chunks,
+        published=CFG["published_tables"],
+        errata=CFG["errata"],
     output:
-        "results/studies/{study}.nc",
+        study="results/studies/{study}.nc",
+        table="results/tables/{study}.nc",
+        figure=report(
+            "results/report/figures/study-{study}.svg",
+            caption="../report/study.rst",
+            category="Tables 1-5",
+        ),
     log:
-        "logs/merge_study/{study}.log",
+        "logs/study/{study}.log",
     benchmark:
-        "results/benchmarks/merge_study/{study}.tsv"
+        "results/benchmarks/study/{study}.tsv"
+    wildcard_constraints:
+        study=PRINTED_STUDIES,
     group:
         "study"
     threads: 1
     resources:
         mem_mb=study_mem_mb,
-        runtime=1,  # 0.7 CPU s for the paper's studies
+        runtime=study_runtime,
     params:
-        code=CODE_HASH,
-        grid=lambda w: grid_spec(w.study),
-        title=lambda w: CFG["studies"][w.study]["title"] or w.study,
+        **STUDY_PARAMS,
+        table=lambda w: CFG["studies"][w.study]["published"],
+        tolerance=CFG["tolerance"],
     script:
-        "../scripts/merge_study.py"
+        "../scripts/study.py"
 
 
-rule compare_study:
+rule study:
+    """A study without a printed table: its dataset and its figure."""
     input:
-        study="results/studies/{study}.nc",
-        published=CFG["published_tables"],
-        errata=CFG["errata"],
+        chunks=study_chunks,
     output:
-        "results/tables/{study}.nc",
+        study="results/studies/{study}.nc",
+        figure=report(
+            "results/report/figures/study-{study}.svg",
+            caption="../report/study.rst",
+            category="Tables 1-5",
+        ),
     log:
-        "logs/compare_study/{study}.log",
+        "logs/study/{study}.log",
     benchmark:
-        "results/benchmarks/compare_study/{study}.tsv"
+        "results/benchmarks/study/{study}.tsv"
+    wildcard_constraints:
+        study=UNPRINTED_STUDIES,
     group:
         "study"
     threads: 1
     resources:
-        mem_mb=JOB_MB + 200,  # 100 MB peak measured
-        runtime=1,  # 0.8 CPU s
+        mem_mb=study_mem_mb,
+        runtime=study_runtime,
     params:
-        code=CODE_HASH,
-        table=lambda w: CFG["studies"][w.study]["published"],
-        tolerance=CFG["tolerance"],
+        **STUDY_PARAMS,
     script:
-        "../scripts/compare_study.py"
+        "../scripts/study.py"

@@ -1,41 +1,55 @@
-# Figures 3-7 and the comparison with the continuum arm: a dataset per figure (NetCDF,
-# under results/figures/; the continuum comparison reads the studies, which hold both
-# models), then a plot of it (local rules).
+# Figures 3-7 and the comparison with the continuum arm. One job computes the datasets of
+# all the mode-shape figures (NetCDF, under results/figures/) and draws them; one the static
+# deflection; the continuum comparison reads the studies, which hold both models.
 
 
 localrules:
-    plot_mode_shapes,
-    plot_static,
     plot_continuum,
 
 
-rule mode_shapes:
-    output:
-        "results/figures/shapes-{fig}.nc",
-    log:
-        "logs/mode_shapes/{fig}.log",
-    benchmark:
-        "results/benchmarks/mode_shapes/{fig}.tsv"
-    group:
-        "figures"
-    threads: 1
-    resources:
-        mem_mb=JOB_MB + 200,  # 138 MB peak measured
-        runtime=1,  # 1.3-1.7 CPU s
-    params:
-        code=CODE_HASH,
-        fig=lambda w: CFG["mode_shapes"][w.fig],
-        grid=lambda w: {
-            k: [float(x) for x in v]
-            for k, v in fxconfig.study_grid(CFG["mode_shapes"][w.fig]).items()
-        },
-    script:
-        "../scripts/mode_shapes.py"
+if SHAPE_FIGURES:
+
+    rule mode_shapes:
+        output:
+            data=expand("results/figures/shapes-{fig}.nc", fig=SHAPE_FIGURES),
+            figures=report(
+                expand("results/report/figures/shapes-{fig}.svg", fig=SHAPE_FIGURES),
+                caption="../report/shapes.rst",
+                category="Figs. 3-7",
+            ),
+        log:
+            "logs/mode_shapes.log",
+        benchmark:
+            "results/benchmarks/mode_shapes.tsv"
+        group:
+            "figures"
+        threads: 1
+        resources:
+            mem_mb=JOB_MB + 200,  # 150 MB peak measured
+            runtime=1,  # 5 CPU s for Figs. 4-7
+        params:
+            code=VIEW_HASH,
+            figures=[CFG["mode_shapes"][f] for f in SHAPE_FIGURES],
+            grids=[
+                {
+                    k: [float(x) for x in v]
+                    for k, v in fxconfig.study_grid(CFG["mode_shapes"][f]).items()
+                }
+                for f in SHAPE_FIGURES
+            ],
+            captions=[figure_caption(CFG["mode_shapes"][f]) for f in SHAPE_FIGURES],
+        script:
+            "../scripts/mode_shapes.py"
 
 
 rule static_deflection:
     output:
-        "results/figures/static_deflection.nc",
+        data="results/figures/static_deflection.nc",
+        figure=report(
+            "results/report/figures/static_deflection.svg",
+            caption="../report/static.rst",
+            category="Figs. 3-7",
+        ),
     log:
         "logs/static_deflection.log",
     benchmark:
@@ -45,51 +59,13 @@ rule static_deflection:
     threads: 1
     resources:
         mem_mb=JOB_MB + 200,  # 137 MB peak measured
-        runtime=1,  # 1.7 CPU s
-    params:
-        code=CODE_HASH,
-        cfg=CFG["static_deflection"],
-    script:
-        "../scripts/static_deflection.py"
-
-
-rule plot_mode_shapes:
-    input:
-        "results/figures/shapes-{fig}.nc",
-    output:
-        report(
-            "results/report/figures/shapes-{fig}.svg",
-            caption="../report/shapes.rst",
-            category="Figs. 3-7",
-        ),
-    log:
-        "logs/plot_mode_shapes/{fig}.log",
-    params:
-        code=VIEW_HASH,
-        fig=lambda w: CFG["mode_shapes"][w.fig],
-        caption=lambda w: caption_rst(CFG["mode_shapes"][w.fig]["caption"]),
-        correction=lambda w: caption_rst(CFG["mode_shapes"][w.fig]["correction"]),
-    script:
-        "../scripts/plot_mode_shapes.py"
-
-
-rule plot_static:
-    input:
-        "results/figures/static_deflection.nc",
-    output:
-        report(
-            "results/report/figures/static_deflection.svg",
-            caption="../report/static.rst",
-            category="Figs. 3-7",
-        ),
-    log:
-        "logs/plot_static.log",
+        runtime=1,  # 2 CPU s
     params:
         code=VIEW_HASH,
         cfg=CFG["static_deflection"],
         caption=caption_rst(CFG["static_deflection"]["caption"]),
     script:
-        "../scripts/plot_static.py"
+        "../scripts/static_deflection.py"
 
 
 rule plot_continuum:

@@ -1,32 +1,9 @@
-# Figures and the HTML report (local rules: cheap, and they read many files).
+# The HTML report, with the snapshot of every reported number and its diff against the
+# accepted reference (a local rule: cheap, and it reads many files).
 
 
 localrules:
-    plot_study,
     report,
-
-
-rule plot_study:
-    input:
-        study="results/studies/{study}.nc",
-        table=study_table,
-    output:
-        report(
-            "results/report/figures/study-{study}.svg",
-            caption="../report/study.rst",
-            category="Tables 1-5",
-        ),
-    log:
-        "logs/plot_study/{study}.log",
-    benchmark:
-        "results/benchmarks/plot_study/{study}.tsv"
-    params:
-        code=VIEW_HASH,
-        study=lambda w: CFG["studies"][w.study],
-        caption=lambda w: caption_rst(CFG["studies"][w.study]["caption"]),
-        correction=lambda w: caption_rst(CFG["studies"][w.study]["correction"]),
-    script:
-        "../scripts/plot_study.py"
 
 
 rule report:
@@ -54,10 +31,13 @@ rule report:
         normalisations=ASSUMPTIONS["figure.resonance-normalisations"],
         eq33=ASSUMPTIONS["figure.resonance-eq33"],
         errata=CFG["errata"],
-        changes="results/report/changes.json",
-        changes_fragment="results/report/changes_fragment.html",
+        datasets=list(snapshot_inputs().values()),
+        reference=reference_files(),
         templates=sorted(str(p) for p in Path(REPO, "report", "templates").glob("*")),
     output:
+        snapshot=directory("results/snapshot"),
+        changes_json="results/report/changes.json",
+        changes_fragment="results/report/changes_fragment.html",
         index=report(
             "results/report/index.html",
             caption="../report/report.rst",
@@ -76,5 +56,12 @@ rule report:
         commit=GIT_COMMIT,
         template_dir=lambda w, input: str(Path(input.templates[0]).parent),
         trace=lambda w: trace_items(),
+        datasets=list(snapshot_inputs()),
+        tolerances=CFG["tolerances"],
+        text_cells=CFG["snapshot_text_cells"],
+        # a function, not the string: lint takes a path prefix of the inputs for a file
+        reference=lambda wildcards: CFG["reference"],
+        reference_state=reference_state(),
+        max_cells=CFG["diff_max_cells"],
     script:
-        "../scripts/render_report.py"
+        "../scripts/report.py"

@@ -1,32 +1,36 @@
-# The 3:1 internal resonance: a dataset per frequency-response figure (Figs. 8-15), and the
-# direct-integration check swept up and down in chunks (each chunk a job that continues
-# from the previous chunk's final state).
+# The 3:1 internal resonance: one job computes the dataset of every frequency-response
+# figure (Figs. 8-15) and draws them; the direct-integration check is swept up and down in
+# chunks (each chunk a job that continues from the previous chunk's final state), and one
+# job merges the sweeps, compares them with the perturbation curve and draws the check.
 
 
-localrules:
-    plot_resonance,
-    plot_resonance_check,
+if RES_FIGURES:
 
-
-rule resonance_figure:
-    output:
-        "results/figures/resonance-{fig}.nc",
-    log:
-        "logs/resonance_figure/{fig}.log",
-    benchmark:
-        "results/benchmarks/resonance_figure/{fig}.tsv"
-    group:
-        "figures"
-    threads: 1
-    resources:
-        mem_mb=JOB_MB + 200,  # 142 MB peak measured
-        runtime=1,  # 1.5-1.9 CPU s
-    params:
-        code=CODE_HASH,
-        res=RES_PARAMS,
-        fig=lambda w: RES["figures"][w.fig],
-    script:
-        "../scripts/resonance_figure.py"
+    rule resonance_figures:
+        output:
+            data=expand("results/figures/resonance-{fig}.nc", fig=RES_FIGURES),
+            figures=report(
+                expand("results/report/figures/resonance-{fig}.svg", fig=RES_FIGURES),
+                caption="../report/resonance.rst",
+                category="Figs. 8-15",
+            ),
+        log:
+            "logs/resonance_figures.log",
+        benchmark:
+            "results/benchmarks/resonance_figures.tsv"
+        group:
+            "figures"
+        threads: 1
+        resources:
+            mem_mb=JOB_MB + 200,  # 150 MB peak measured
+            runtime=1,  # 8 CPU s for Figs. 8-15
+        params:
+            code=VIEW_HASH,
+            res=RES_PARAMS,
+            figures=[RES["figures"][f] for f in RES_FIGURES],
+            captions=[figure_caption(RES["figures"][f]) for f in RES_FIGURES],
+        script:
+            "../scripts/resonance_figures.py"
 
 
 rule resonance_sweep:
@@ -63,6 +67,11 @@ rule resonance_check:
     output:
         check="results/figures/resonance-check.nc",
         curve="results/figures/resonance-check-curve.nc",
+        figure=report(
+            "results/report/figures/resonance-check.svg",
+            caption="../report/resonance_check.rst",
+            category="Figs. 8-15",
+        ),
     log:
         "logs/resonance_check.log",
     benchmark:
@@ -72,48 +81,10 @@ rule resonance_check:
     threads: 1
     resources:
         mem_mb=JOB_MB + 200,  # 144 MB peak measured
-        runtime=1,  # 1.8 CPU s
+        runtime=1,  # 3 CPU s
     params:
-        code=CODE_HASH,
+        code=VIEW_HASH,
         res=RES_PARAMS,
-    script:
-        "../scripts/resonance_check.py"
-
-
-rule plot_resonance:
-    input:
-        "results/figures/resonance-{fig}.nc",
-    output:
-        report(
-            "results/report/figures/resonance-{fig}.svg",
-            caption="../report/resonance.rst",
-            category="Figs. 8-15",
-        ),
-    log:
-        "logs/plot_resonance/{fig}.log",
-    params:
-        code=VIEW_HASH,
-        fig=lambda w: RES["figures"][w.fig],
-        caption=lambda w: caption_rst(RES["figures"][w.fig]["caption"]),
-        correction=lambda w: caption_rst(RES["figures"][w.fig]["correction"]),
-    script:
-        "../scripts/plot_resonance.py"
-
-
-rule plot_resonance_check:
-    input:
-        check="results/figures/resonance-check.nc",
-        curve="results/figures/resonance-check-curve.nc",
-    output:
-        report(
-            "results/report/figures/resonance-check.svg",
-            caption="../report/resonance_check.rst",
-            category="Figs. 8-15",
-        ),
-    log:
-        "logs/plot_resonance_check.log",
-    params:
-        code=VIEW_HASH,
         title=CHECK["title"],
     script:
-        "../scripts/plot_resonance_check.py"
+        "../scripts/resonance_check.py"

@@ -1,13 +1,19 @@
-"""Mode shapes of one figure (Figs. 4-7) to NetCDF (Snakemake script)."""
+"""The mode-shape figures (Figs. 4-7): each one's dataset to NetCDF, then its plot (Snakemake
+script; one job for all of them)."""
 
 from flexarm.studies.figures import mode_shape_dataset
-from flexarm.studies.io import write_netcdf
+from flexarm.studies.io import open_dataset, write_netcdf
 from flexarm.studies.workflow import logged
+from flexarm.view.plots import plot_mode_shapes
 
 with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
     sm = snakemake  # noqa: F821
-    fig = sm.params.fig
-    ds = mode_shape_dataset(sm.params.grid, varies=fig["vary"], n_modes=fig["n_modes"],
-                            n_points=fig["n_points"], model=fig["model"])
-    write_netcdf(ds, sm.output[0])
-    log(f"{dict(ds.sizes)} -> {sm.output[0]}")
+    for fig, grid, data, figure in zip(sm.params.figures, sm.params.grids, sm.output.data,
+                                       sm.output.figures, strict=True):
+        ds = mode_shape_dataset(grid, varies=fig["vary"], n_modes=fig["n_modes"],
+                                n_points=fig["n_points"], model=fig["model"])
+        write_netcdf(ds, data)
+        log(f"{dict(ds.sizes)} -> {data}")
+        with open_dataset(data) as ds:  # drawn from the file, as any reader sees it
+            plot_mode_shapes(ds, fig, figure)
+        log(f"wrote {figure}")

@@ -12,7 +12,12 @@ from pathlib import Path
 
 import yaml
 
-__all__ = ["CONFIG_SCHEMA", "ERRATA", "PUBLISHED_TABLES", "read_yaml"]
+__all__ = ["CONFIG_SCHEMA", "ERRATA", "PUBLISHED_TABLES", "YAML_LOADER", "read_yaml"]
+
+#: PyYAML's safe loader, its libyaml (C) build where PyYAML has one: the same documents and
+#: values, about 10 times faster (the workflow reads the schema and the config at every
+#: start, a no-op run included).
+YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 #: The schema of the workflow config (every key, its description and default).
 CONFIG_SCHEMA = resources.files(__name__) / "config.schema.yaml"
@@ -25,4 +30,4 @@ ERRATA = resources.files(__name__) / "errata.yaml"
 def read_yaml(path):
     """Parsed YAML of a file, given as a path or as one of the resources above."""
     source = path if hasattr(path, "read_text") else Path(path)
-    return yaml.safe_load(source.read_text(encoding="utf-8"))
+    return yaml.load(source.read_text(encoding="utf-8"), Loader=YAML_LOADER)  # noqa: S506 - safe

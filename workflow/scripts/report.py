@@ -1,10 +1,21 @@
-"""Render the HTML report from the workflow's datasets (Snakemake script)."""
+"""The report (Snakemake script): the snapshot of every reported dataset, its diff against
+the accepted reference, then the HTML report, which shows that diff.
 
+The diff is :func:`flexarm.regression.cli.run_diff`, the one `flexarm diff` and
+`snakemake diff` run, so the report's PASS/FAIL is theirs: a damaged or edited reference
+file (exit status 2) is a FAIL here too.  The result is written whatever it is; the
+commands are the ones that fail on a change.  At most ``diff_max_cells`` moved cells are
+listed; every dataset is summarised.
+"""
+
+import html
 import json
 from pathlib import Path
 
+from flexarm.regression.cli import run_diff
 from flexarm.regression.files import atomic_write
-from flexarm.regression.snapshot import SnapshotError, read_manifest
+from flexarm.regression.render import diff_to_html_fragment
+from flexarm.regression.snapshot import MANIFEST, SnapshotError, read_manifest, write_snapshot
 from flexarm.studies.compare import load_errata, summary_counts
 from flexarm.studies.figures import continuum_difference
 from flexarm.studies.io import open_dataset
@@ -28,8 +39,56 @@ from flexarm.view.report import (
     trace_links,
 )
 
+
+def snapshot(sm, log):
+    """Write the snapshot of every reported dataset (opened lazily: a large dataset is
+    copied one variable at a time, never loaded whole)."""
+    datasets = {name: open_dataset(path)
+                for name, path in zip(sm.params.datasets, sm.input.datasets, strict=True)}
+    try:
+        manifest = write_snapshot(datasets, sm.output.snapshot,
+                                  config_hash=sm.params.config_hash,
+                                  tolerances=sm.params.tolerances,
+                                  text_cells=sm.params.text_cells)
+    finally:
+        for ds in datasets.values():
+            ds.close()
+    log(f"{len(datasets)} datasets -> {manifest}")
+
+
+def diff_reference(sm, log):
+    """Diff the snapshot against the accepted reference, for the report's changes section."""
+    reference = sm.params.reference
+    outcome = run_diff(reference, sm.output.snapshot, max_cells=sm.params.max_cells)
+    data = {"reference": reference, **outcome.to_dict()}
+    if not Path(reference, MANIFEST).exists():
+        data["reference"] = None
+        data["summary"] = (f"no reference snapshot ({reference}/{MANIFEST} missing): nothing "
+                           f"to compare with; `flexarm diff` exits 2")
+        fragment = (f"<p class=\"diff-summary diff-fail\">No reference snapshot is committed "
+                    f"({html.escape(reference)}/ holds no {MANIFEST}).</p>\n")
+    elif outcome.result is not None:
+        fragment = diff_to_html_fragment(outcome.result)
+    else:
+        fragment = (
+            f'<p class="diff-summary diff-fail">{html.escape(outcome.summary)}</p>\n'
+            f"<p>This is what <code>flexarm diff {html.escape(reference)} "
+            f"{html.escape(str(sm.output.snapshot))}</code> and <code>snakemake diff</code> "
+            f"report (exit status 2). If a file of the reference was edited or damaged, "
+            f"restore it (<code>git checkout -- {html.escape(reference)}</code>); if this "
+            f"run's results are the ones to keep, accept them (<code>flexarm accept</code>)."
+            f"</p>\n"
+        )
+    log(data["summary"])
+    atomic_write(sm.output.changes_json, json.dumps(data, indent=2, sort_keys=True) + "\n")
+    atomic_write(sm.output.changes_fragment, fragment)
+
+
+
 with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
     sm = snakemake  # noqa: F821
+    snapshot(sm, log)
+    diff_reference(sm, log)
     cfg = sm.params.cfg
     out = Path(sm.output.index)
     names = list(cfg["studies"])
@@ -45,10 +104,10 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
 
     traces = getattr(sm.params, "trace", None) or {}
     try:  # the snapshot is made before the report (its diff is on the page)
-        snapshot = read_manifest(Path(sm.input.changes).parents[1] / "snapshot")["datasets"]
+        written = read_manifest(sm.output.snapshot)["datasets"]
     except SnapshotError:
-        snapshot = {}
-    traces = {key: snapshot_files(items, snapshot) for key, items in traces.items()}
+        written = {}
+    traces = {key: snapshot_files(items, written) for key, items in traces.items()}
 
     def trace(key):
         return trace_links(traces.get(key, []), report_dir=out.parent.as_posix(),
@@ -116,7 +175,7 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
     for e in errata:
         if e.get("study"):
             e["trace"] = trace(f"study:{e['study']}")
-    changes = changes_context(sm.input.changes, sm.input.changes_fragment)
+    changes = changes_context(sm.output.changes_json, sm.output.changes_fragment)
 
     context = {
         "tolerance": cfg["tolerance"],
