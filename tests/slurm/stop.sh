@@ -21,8 +21,14 @@ if [ -f "$D/etc/slurm.conf" ] && grep -q '^slurmctld ' "$D/pids" 2>/dev/null; th
   done
 fi
 
-alive() {  # alive PID NAME: the process exists and runs the recorded program
-  [ -r "/proc/$1/comm" ] && [ "$(cat "/proc/$1/comm")" = "$2" ]
+alive() {  # alive PID NAME: the process runs the recorded program and has not exited
+  # (the daemons are orphans: an exited one stays a zombie, with its name, until init reaps
+  # it, which can take seconds; "Z" in /proc/PID/stat means it is gone)
+  [ -r "/proc/$1/comm" ] && [ "$(cat "/proc/$1/comm" 2>/dev/null)" = "$2" ] || return 1
+  local stat
+  stat=$(cat "/proc/$1/stat" 2>/dev/null) || return 1
+  stat=${stat##*) }
+  [ "${stat%% *}" != Z ]
 }
 
 tac "$D/pids" 2>/dev/null | while read -r name pid; do
