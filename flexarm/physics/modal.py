@@ -747,7 +747,10 @@ def _solve_block_compiled(params, model, n_modes):
     """:func:`_solve_block` by the compiled kernel (:mod:`flexarm.physics._modal_kernel`)."""
     from flexarm.physics import _modal_kernel  # numba: imported by the first solve only
 
-    am1, am2, aM, aL, chi = (np.ascontiguousarray(a, dtype=float) for a in params)
+    # writeable copies: numba compiles a kernel once per combination of read-only flags
+    # of its arguments (the flat parameters are read-only views or copies depending on
+    # which were broadcast), about 1.5 CPU-s each
+    am1, am2, aM, aL, chi = (np.array(a, dtype=float, order="C") for a in params)
     co = _Coefficients(am1, am2, aM, aL, chi, model)
     S = np.stack(_power_sums(am1, am2, aM, aL, chi, co.e3, taylor=_modal_kernel.taylor))
     if not (np.all(np.isfinite(S)) and np.all(S > 0)):
