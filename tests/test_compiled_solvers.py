@@ -108,17 +108,26 @@ def test_results_are_bit_stable_compiled_and_from_the_cache(tmp_path, compiled_s
     env = {k: v for k, v in os.environ.items() if not k.startswith("NUMBA_")}
     env["NUMBA_CACHE_DIR"] = str(tmp_path / "cache")
 
-    def run(**extra):
-        out = subprocess.run([sys.executable, "-W", "always", "-c", _PROBE],
-                             env={**env, **extra}, check=True, capture_output=True, text=True)
-        return out.stdout.strip(), out.stderr
+    def start(**extra):
+        return subprocess.Popen([sys.executable, "-W", "always", "-c", _PROBE],
+                                env={**env, **extra}, stdin=subprocess.DEVNULL,
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
-    compiled, _ = run()                    # compiles and writes the cache
+    def result(proc):
+        out, err = proc.communicate(timeout=600)
+        assert proc.returncode == 0, err
+        return out.strip(), err
+
+    # the two that compile (about 13 CPU-s each) run side by side:
+    # one compiles and writes the cache; one has no writable cache location at all (only a
+    # user-provided one allowed, none given): compiled in the process, one warning saying
+    # what to do, the same bits
+    first = start()
+    no_cache = start(NUMBA_CACHE_DIR="", NUMBA_CACHE_LOCATOR_CLASSES="UserProvidedCacheLocator")
+    compiled, _ = result(first)
+    nocache, err = result(no_cache)
     assert any((tmp_path / "cache").rglob("*.nbi")), "numba wrote no cache"
-    cached, _ = run()                      # loads it
-    # no writable cache location at all (only a user-provided one allowed, none given):
-    # compiled in the process, one warning saying what to do, the same bits
-    nocache, err = run(NUMBA_CACHE_DIR="", NUMBA_CACHE_LOCATOR_CLASSES="UserProvidedCacheLocator")
+    cached, _ = result(start())           # loads it
     assert err.count("numba cannot cache the compiled eigenvalue kernels") == 1, err
     assert "NUMBA_CACHE_DIR" in err
     rng = np.random.default_rng(3)

@@ -92,16 +92,24 @@ def test_compiled_driver_caches_where_it_can_and_runs_where_it_cannot(tmp_path):
     env = {k: v for k, v in os.environ.items() if not k.startswith("NUMBA_")}
 
     def probe(**extra):
-        out = subprocess.run([sys.executable, "-c", _PROBE], env={**env, **extra},
-                             capture_output=True, text=True, check=True)
-        return out.stdout
+        return subprocess.Popen([sys.executable, "-c", _PROBE], env={**env, **extra},
+                                stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True)
 
-    # NUMBA_CACHE_DIR (e.g. for a read-only installation) takes the cache
-    out = probe(NUMBA_CACHE_DIR=str(tmp_path / "cache"))
+    def output(proc):
+        out, err = proc.communicate(timeout=600)
+        assert proc.returncode == 0, err
+        return out
+
+    # the two cases side by side: NUMBA_CACHE_DIR (e.g. for a read-only installation)
+    # takes the cache; with no writable location at all (only the user-provided one
+    # allowed, none given) the kernel is compiled without a cache, with a warning that
+    # says what to do
+    cached = probe(NUMBA_CACHE_DIR=str(tmp_path / "cache"))
+    uncached = probe(NUMBA_CACHE_LOCATOR_CLASSES="UserProvidedCacheLocator")
+    out = output(cached)
     assert "warned" not in out and "status 0 cache FunctionCache" in out, out
     assert any((tmp_path / "cache").rglob("_dop853._window-*.nbi"))
-    # no writable location at all (only the user-provided one allowed, none given): the
-    # kernel is compiled without a cache, with a warning that says what to do
-    out = probe(NUMBA_CACHE_LOCATOR_CLASSES="UserProvidedCacheLocator")
+    out = output(uncached)
     assert "warned: flexarm: numba cannot cache" in out and "NUMBA_CACHE_DIR" in out, out
     assert "status 0 cache NullCache" in out, out
