@@ -11,6 +11,8 @@ from __future__ import annotations
 import copy
 import os
 import sys
+import threading
+import time
 from pathlib import Path
 
 import pytest
@@ -69,3 +71,47 @@ def compiled_solvers():
     modal._ENGINE[0] = continuum._ENGINE[0] = "compiled"
     yield
     modal._ENGINE[0], continuum._ENGINE[0] = old
+
+
+# ------------------------------------------------------------------ a slow test says so
+#: Seconds after which a test still running is named on the terminal, where the terminal
+#: is free while tests run: with -n (the controller hears when a worker starts and ends a
+#: test) or -s; --durations (pyproject.toml) lists the slowest at the end in any case.
+STILL_RUNNING_AFTER = 30.0
+_running = {}
+
+
+def _terminal_is_free(config):
+    if hasattr(config, "workerinput"):
+        return False  # an xdist worker: the controller reports
+    return config.getoption("dist", "no") != "no" or config.getoption("capture") == "no"
+
+
+def _still_running(config, nodeid, started):
+    reporter = config.pluginmanager.get_plugin("terminalreporter")
+    if reporter is not None:
+        reporter.write_line(f"[still running after {time.monotonic() - started:.0f} s: {nodeid}]")
+
+
+def pytest_runtest_logstart(nodeid, location):
+    if _config is None or not _terminal_is_free(_config):
+        return
+    timer = threading.Timer(STILL_RUNNING_AFTER, _still_running,
+                            (_config, nodeid, time.monotonic()))
+    timer.daemon = True
+    _running[nodeid] = timer
+    timer.start()
+
+
+def pytest_runtest_logfinish(nodeid, location):
+    timer = _running.pop(nodeid, None)
+    if timer is not None:
+        timer.cancel()
+
+
+_config = None
+
+
+def pytest_configure(config):
+    global _config
+    _config = config
