@@ -95,16 +95,23 @@ def _logs(state):
     return "\n".join(out)
 
 
+def _lower_priority():
+    os.nice(10)
+
+
 @pytest.fixture(scope="module")
 def runs(cluster, tmp_path_factory):
     """The pinned config run through SLURM and, at the same time, locally; returns both
     work dirs and the SLURM run's output."""
     local = _workdir(tmp_path_factory.mktemp("local"))
-    # The local run overlaps the SLURM one, which mostly waits for the queue.
+    # The local run overlaps the SLURM one, at a lower priority: the SLURM jobs are the
+    # critical path (the plugin looks at the queue 5, 20, 45, 80 s after the submissions,
+    # so a group job that ends a little late costs a whole interval), the local run fills
+    # the CPU they leave idle while the plugin waits.
     loc = subprocess.Popen([str(BIN / "snakemake"), "-s", str(SNAKEFILE),
                             "--workflow-profile", str(ROOT / "profiles" / "default")],
                            cwd=local, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
-                           stderr=subprocess.PIPE, text=True)
+                           stderr=subprocess.PIPE, text=True, preexec_fn=_lower_priority)
     try:
         slurm = _workdir(tmp_path_factory.mktemp("slurm"))
         env = dict(cluster["env"])
