@@ -115,3 +115,19 @@ _config = None
 def pytest_configure(config):
     global _config
     _config = config
+
+
+@pytest.fixture(scope="session")
+def small_workflow(tmp_path_factory):
+    """One clean run of the small workflow (tests/_workflow.py): ``(work directory, wall
+    seconds)``, shared by the workflow and recovery tests. Read it only; a test that changes
+    files copies it first. Its console output is in ``console.txt`` there."""
+    from _workflow import make_workdir, snakemake
+
+    wd = make_workdir(tmp_path_factory.mktemp("small-workflow"))
+    t0 = time.monotonic()
+    res = snakemake(wd)
+    duration = time.monotonic() - t0
+    assert res.returncode == 0, res.stderr[-3000:]
+    (wd / "console.txt").write_text(res.stderr + res.stdout)
+    return wd, duration

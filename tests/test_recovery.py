@@ -13,50 +13,13 @@ import random
 import shutil
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import pytest
-import yaml
+from _workflow import BIN, make_workdir, readme_command
 
-ROOT = Path(__file__).resolve().parent.parent
-BIN = Path(sys.executable).parent
-SNAKEFILE = str(ROOT / "workflow" / "Snakefile")
-
-#: A small workflow with every kind of job: chunked solver jobs and their merge, a printed
-#: table's comparison, a mode-shape figure, the static deflection, a resonance figure and
-#: the chained sweep of the numerical check, the snapshot and the report.
-FAULT = {
-    "points_per_job": 4,
-    "studies": {
-        "sweep": {"vary": ["alpha_m2"], "values": {"start": 0, "stop": 3, "num": 12},
-                  "models": ["published"], "n_modes": 3, "title": "A sweep"},
-        "table3": {"vary": ["chi"], "values": [0.5, 0.75, 1, 1.25, 1.5, 2],
-                   "models": ["published"], "published": "table3", "title": "Table 3"},
-    },
-    "mode_shapes": {"figA": {"vary": ["chi"], "values": [1], "n_modes": 2, "n_points": 21,
-                             "title": "Fig. A"}},
-    "static_deflection": {"n_points": 21},
-    "resonance": {"n_points": 41, "figures": {"f8": {"title": "Fig. 8"}},
-                  "check": {"sigma": {"start": 1.5, "stop": 1.6, "num": 2},
-                            "sigmas_per_job": 1}},
-}
-
-
-def make_workdir(path: Path, cfg=FAULT) -> Path:
-    """A working directory as a clone has it: config, data and the default profile (whose
-    rerun-incomplete the README command relies on)."""
-    (path / "config").mkdir(parents=True)
-    (path / "config" / "config.yaml").write_text(yaml.safe_dump(cfg, sort_keys=False))
-    shutil.copytree(ROOT / "data", path / "data")
-    shutil.copytree(ROOT / "profiles", path / "profiles")
-    return path
-
-
-def readme_command(*args):
-    """`snakemake --cores 2` (the README's), pointed at this repository's workflow."""
-    return [str(BIN / "snakemake"), "-s", SNAKEFILE, "--cores", "2", *args]
+pytestmark = pytest.mark.xdist_group("small_workflow")  # shares the fixture's run
 
 
 def run(wd, *args):
@@ -84,13 +47,10 @@ def assert_like_clean(wd: Path, clean: Path, context: str):
     assert not list((wd / ".snakemake" / "locks").glob("*")), context
 
 
-@pytest.fixture(scope="module")
-def clean(tmp_path_factory):
-    wd = make_workdir(tmp_path_factory.mktemp("clean"))
-    t0 = time.monotonic()
-    res = run(wd)
-    assert res.returncode == 0, res.stderr[-3000:]
-    return wd, time.monotonic() - t0
+@pytest.fixture()
+def clean(small_workflow):
+    """The shared clean run of the small workflow (tests/_workflow.py): every kind of job."""
+    return small_workflow
 
 
 @pytest.mark.slow
@@ -186,7 +146,7 @@ def test_damaged_reference_fails_in_the_report_and_for_snakemake_diff(clean, tmp
     ("tolerance: 1e-3\npoints_per_job: 1e1\n", None),
 ])
 def test_config_through_snakemake(tmp_path, text, outcome):
-    wd = make_workdir(tmp_path, cfg={})
+    wd = make_workdir(tmp_path, {})
     (wd / "config" / "config.yaml").write_text(text)
     res = run(wd, "-n")
     if outcome is None:

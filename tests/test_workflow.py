@@ -10,58 +10,16 @@ from pathlib import Path
 import pytest
 import xarray as xr
 import yaml
+from _workflow import ROOT, SMALL, make_workdir, snakemake
 
 from flexarm.view.mathtext import symbol_html
 
-ROOT = Path(__file__).resolve().parent.parent
-SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
-
-SMALL = {
-    "points_per_job": 10,
-    "studies": {
-        "sweep": {"vary": ["alpha_m2"], "values": {"start": 0, "stop": 5, "num": 25},
-                  "models": ["published"], "n_modes": 3, "title": "A sweep"},
-        "table3": {"vary": ["chi"], "values": [0.5, 0.75, 1, 1.25, 1.5, 2],
-                   "published": "table3", "title": "Table 3"},
-        # the example map, small: 5 x 4 points, both models (difference maps), contours
-        "map": {"axes": {"chi": {"start": 0.25, "stop": 4, "num": 5},
-                         "alpha_m2": {"start": 0, "stop": 20, "num": 4}},
-                "fixed": {"alpha_M": 1}, "models": ["published", "continuum"], "n_modes": 3,
-                "contours": [{"modes": [2, 1], "level": 4}], "title": "Map"},
-    },
-    "mode_shapes": {"figA": {"vary": ["chi"], "values": [0.5, 2], "n_modes": 2,
-                             "title": "Fig. A", "note": "Chosen for the test."}},
-    # a short sweep of the numerical check: two jobs per direction, one detuning each
-    "resonance": {"n_points": 81,
-                  "figures": {"f8": {"title": "Fig. 8"},
-                              "f9": {"title": "Fig. 9", "vary": "alpha_m2",
-                                     "values": [0.5, 1.0]}},
-                  "check": {"sigma": {"start": 1.5, "stop": 1.6, "num": 2},
-                            "sigmas_per_job": 1}},
-}
+pytestmark = pytest.mark.xdist_group("small_workflow")  # shares the fixture's run
 
 
-def make_workdir(tmp_path, cfg):
-    (tmp_path / "config").mkdir()
-    shutil.copytree(ROOT / "data", tmp_path / "data")
-    with open(tmp_path / "config" / "config.yaml", "w") as fh:
-        yaml.safe_dump(cfg, fh, sort_keys=False)  # axes keep their order
-    return tmp_path
-
-
-def snakemake(workdir, *args):
-    snakefile = str(ROOT / "workflow" / "Snakefile")
-    return subprocess.run([SNAKEMAKE, "-s", snakefile, "--cores", "2", *args],
-                          cwd=workdir, capture_output=True, text=True)
-
-
-@pytest.fixture(scope="module")
-def built(tmp_path_factory):
-    wd = make_workdir(tmp_path_factory.mktemp("wf"), SMALL)
-    res = snakemake(wd)
-    assert res.returncode == 0, res.stderr[-3000:]
-    (wd / "console.txt").write_text(res.stderr + res.stdout)
-    return wd
+@pytest.fixture()
+def built(small_workflow):
+    return small_workflow[0]
 
 
 @pytest.mark.slow
@@ -214,30 +172,17 @@ def test_rerun_is_noop(built):
 
 
 @pytest.mark.slow
-def test_interrupted_run_is_completed_by_a_rerun_and_equals_a_clean_run(built, tmp_path):
-    """Half the work done (as after an interrupted run): the rerun does exactly the rest and
-    ends where the clean run `built` ended: snapshot files and SVG figures byte-identical,
-    HTML identical outside the provenance block."""
-    wd = make_workdir(tmp_path, SMALL)
+def test_interrupted_run_leaves_exactly_the_rest_to_do(tmp_path):
+    """Half the work done (as after an interrupted run): a rerun plans exactly the rest.
+    That a rerun completes it, with outputs identical to a clean run, is
+    tests/test_recovery.py::test_killed_run_resumes_with_the_readme_command."""
+    wd = make_workdir(tmp_path)
     part = snakemake(wd, "results/chunks/sweep/published/0000.nc")
     assert part.returncode == 0
     todo = planned_jobs(wd)
     assert ("solve_chunk", "study=sweep, model=published, chunk=0000") not in todo
     assert ("solve_chunk", "study=sweep, model=published, chunk=0001") in todo
-    assert snakemake(wd).returncode == 0
-    assert (wd / "results" / "report" / "index.html").exists()
-    assert planned_jobs(wd) == []
-    for sub in ("snapshot", "report/figures"):
-        a = sorted(p.name for p in (built / "results" / sub).iterdir())
-        b = sorted(p.name for p in (wd / "results" / sub).iterdir())
-        assert a == b and a
-        for name in a:
-            assert (built / "results" / sub / name).read_bytes() == \
-                (wd / "results" / sub / name).read_bytes(), f"{sub}/{name} differs"
-    for page in ("index.html", "changes.html"):
-        a = (built / "results" / "report" / page).read_text()
-        b = (wd / "results" / "report" / page).read_text()
-        assert strip_provenance(a) == strip_provenance(b) if page == "index.html" else a == b
+    assert ("study", "study=sweep") in todo and ("report", "") in todo
 
 
 @pytest.mark.slow
@@ -273,12 +218,6 @@ def test_bad_config_stops_before_any_job(tmp_path, path, value, message):
     assert res.returncode != 0
     assert message in res.stderr
     assert not (wd / "results").exists()
-
-
-def strip_provenance(html):
-    start = html.index("<!-- provenance: begin")
-    end = html.index("<!-- provenance: end -->")
-    return html[:start] + html[end:]
 
 
 @pytest.mark.slow
