@@ -84,7 +84,7 @@ _running = {}
 def _terminal_is_free(config):
     if hasattr(config, "workerinput"):
         return False  # an xdist worker: the controller reports
-    return config.getoption("dist", "no") != "no" or config.getoption("capture") == "no"
+    return bool(config.getoption("numprocesses", None)) or config.getoption("capture") == "no"
 
 
 def _still_running(config, nodeid, started):

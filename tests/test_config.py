@@ -186,3 +186,47 @@ def test_a_key_given_twice_is_refused(tmp_path):
         fxconfig.check_unique_keys([path])
     path.write_text("studies:\n  m:\n    axes: {chi: [1, 2], alpha_m2: [1]}\n")
     fxconfig.check_unique_keys([path])
+
+
+# The workflow's whole check (workflow/rules/common.smk calls check_workflow_config), on
+# each kind of bad config as a user writes it: a YAML file in a work directory with the
+# data files. tests/test_workflow.py and tests/test_recovery.py send a few of these
+# through Snakemake itself (the message reaches the console, in one line, before any job).
+_SMALL = "studies:\n  t:\n    vary: [chi]\n    values: [0.5, 1]\n"
+
+
+@pytest.mark.parametrize("text, message", [
+    (_SMALL.replace("values: [0.5, 1]", "values: [0.5, 1]\n    models: [published, fancy]"),
+     "config.studies.t.models[1]: value 'fancy' is not allowed; allowed: one of published, "
+     "consistent, continuum"),
+    (_SMALL.replace("[0.5, 1]", "[]"), "config.studies.t.values: value [] is not allowed"),
+    (_SMALL + "    shape: 1\n", "config.studies.t.shape: unknown key 'shape'"),
+    (_SMALL.replace("[0.5, 1]", "[0.5, -2]"), "value -2.0 is not allowed for chi; allowed: > 0"),
+    ("studies:\n  1: {vary: [chi], values: [1, 2]}\n",
+     "config.studies: name 1 is not allowed (YAML reads it as an integer)"),
+    ("published_tables: data/nowhere.yaml\n",
+     "config.published_tables: file 'data/nowhere.yaml' does not exist"),
+    ("tolerance: .nan\n", "config.tolerance: value nan is not allowed; allowed: a finite number"),
+    ("resonance:\n  epsilon: 0\n", "config.resonance.epsilon: value 0 is not allowed"),
+    ("studies:\n  m:\n    axes:\n      chi: [1, 2]\n      chi: [3]\n",
+     "config.studies.m.axes.chi: key 'chi' is given twice"),
+    ("tolerance: 1e-3\npoints_per_job: 1e1\n", None),   # YAML 1.1 text that is a number
+])
+def test_the_workflows_check_names_each_kind_of_bad_config(tmp_path, monkeypatch, text,
+                                                           message):
+    import shutil
+    from pathlib import Path
+
+    import yaml
+
+    shutil.copytree(Path(__file__).resolve().parent.parent / "data", tmp_path / "data")
+    (tmp_path / "c.yaml").write_text(text)
+    monkeypatch.chdir(tmp_path)
+    config = yaml.safe_load(text)
+    if message is None:
+        cfg = fxconfig.check_workflow_config(config, ["c.yaml"])
+        assert cfg["tolerance"] == 1e-3 and cfg["points_per_job"] == 10
+        return
+    with pytest.raises(fxconfig.ConfigError) as err:
+        fxconfig.check_workflow_config(config, ["c.yaml"])
+    assert message in str(err.value) and "\n" not in str(err.value)

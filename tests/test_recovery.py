@@ -136,13 +136,12 @@ def test_damaged_reference_fails_in_the_report_and_for_snakemake_diff(clean, tmp
 
 
 @pytest.mark.slow
+# Through Snakemake: a bad config stops it in one line, without a traceback and before any
+# job, and a config it must accept runs. Each kind of bad config is checked by the same
+# function in tests/test_config.py.
 @pytest.mark.parametrize("text, outcome", [
-    ("studies:\n  1: {vary: [chi], values: [1, 2]}\n",
-     "config.studies: name 1 is not allowed (YAML reads it as an integer)"),
     ("published_tables: data/nowhere.yaml\n",
      "config.published_tables: file 'data/nowhere.yaml' does not exist"),
-    ("tolerance: .nan\n", "config.tolerance: value nan is not allowed; allowed: a finite number"),
-    ("resonance:\n  epsilon: 0\n", "config.resonance.epsilon: value 0 is not allowed"),
     ("tolerance: 1e-3\npoints_per_job: 1e1\n", None),
 ])
 def test_config_through_snakemake(tmp_path, text, outcome):

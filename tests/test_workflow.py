@@ -199,12 +199,9 @@ def test_editing_one_study_reruns_only_that_study(built, tmp_path):
 
 
 @pytest.mark.slow
+# One bad value through Snakemake: the message reaches its console before any job. Every kind
+# of bad config is checked by the same function in tests/test_config.py.
 @pytest.mark.parametrize("path, value, message", [
-    (["studies", "sweep", "models"], ["published", "fancy"],
-     ("config.studies.sweep.models[1]: value 'fancy' is not allowed; allowed: one of published, "
-      "consistent, continuum")),
-    (["studies", "sweep", "values"], [], "config.studies.sweep.values: value [] is not allowed"),
-    (["studies", "sweep", "shape"], 1, "config.studies.sweep.shape: unknown key 'shape'"),
     (["studies", "table3", "values"], [0.5, -2], "value -2.0 is not allowed for chi; allowed: > 0"),
 ])
 def test_bad_config_stops_before_any_job(tmp_path, path, value, message):

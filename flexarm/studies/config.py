@@ -222,6 +222,29 @@ def _check_value(key, name, value):
         raise ConfigError(f"{key}: value {value!r} is not allowed for {name}; allowed: {words}")
 
 
+def check_workflow_config(config, configfiles=(), schema_path=None):
+    """Everything the workflow checks before it plans a job (workflow/rules/common.smk), in
+    its order: no key given twice in a config file, the schema and the model's domain, the
+    data files the config names (they exist and parse, and a study's ``published`` table is
+    one of them), and the filled config against the schema once more.
+
+    Returns the checked config with its defaults filled; raises :class:`ConfigError` (one
+    line naming the key, the value and what is allowed) on the first problem.
+    """
+    from flexarm.studies.compare import load_errata, load_published
+
+    check_unique_keys(configfiles)  # YAML keeps the last of a repeated key
+    schema = load_schema() if schema_path is None else load_schema(schema_path)
+    checked = check(config, schema)
+    load_data_file(checked, "errata", load_errata)  # exists and parses
+    cfg = check(config, schema,
+                published=load_data_file(checked, "published_tables", load_published))
+    # numbers are numbers; without filling defaults again: the check dropped a varied
+    # parameter's default from `fixed`, which must stay dropped
+    validate_checked(cfg, schema)
+    return cfg
+
+
 def validate_checked(cfg, schema=None):
     """Check a config that :func:`check` returned (defaults filled) against the schema
     once more; raises :class:`ConfigError` naming the first key that breaks it."""

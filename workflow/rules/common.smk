@@ -10,7 +10,6 @@ from snakemake_interface_executor_plugins.settings import ExecMode
 
 from flexarm.studies import config as fxconfig
 from flexarm.studies import recovery
-from flexarm.studies.compare import load_errata, load_published
 from flexarm.studies.workflow import COMPUTING, source_hash
 from flexarm.view.report import git_commit
 
@@ -21,20 +20,12 @@ if workflow.exec_mode == ExecMode.DEFAULT:
     for _line in recovery.resume("."):
         print(f"flexarm: {_line}", file=sys.stderr)
 
-try:
-    fxconfig.check_unique_keys(workflow.configfiles)  # YAML keeps the last of a repeated key
-    _schema = fxconfig.load_schema(workflow.source_path("../schemas/config.schema.yaml"))
-    _checked = fxconfig.check(config, _schema)
-    fxconfig.load_data_file(_checked, "errata", load_errata)  # exists and parses
-    CFG = fxconfig.check(
+try:  # tests/test_config.py runs the same function on each kind of bad config
+    CFG = fxconfig.check_workflow_config(
         config,
-        _schema,
-        published=fxconfig.load_data_file(_checked, "published_tables", load_published),
+        workflow.configfiles,
+        workflow.source_path("../schemas/config.schema.yaml"),
     )
-    # the checked config against the schema once more (numbers are numbers); without
-    # filling defaults again: the check dropped a varied parameter's default from `fixed`,
-    # which must stay dropped
-    fxconfig.validate_checked(CFG, _schema)
 except fxconfig.ConfigError as exc:
     raise WorkflowError(f"Invalid configuration: {exc}") from None
 
