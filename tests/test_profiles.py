@@ -11,6 +11,9 @@ from pathlib import Path
 
 import pytest
 
+#: Each test starts Snakemake (2-5 s); the fast tier leaves them out.
+pytestmark = pytest.mark.slow
+
 ROOT = Path(__file__).resolve().parent.parent
 SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
 #: Rules that run on the submit host (localrules), and the groups of the rest.
