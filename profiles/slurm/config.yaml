@@ -49,12 +49,12 @@ retries: 1
 # override them here with a constant if your site needs one (e.g. `solve_chunk: {mem_mb:
 # 4000}`).
 set-resources:
-  mode_shapes: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
+  mode_shapes: {mem_mb: "600 * attempt", runtime: "1 * attempt"}
   static_deflection: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
-  resonance_figures: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
+  resonance_figures: {mem_mb: "600 * attempt", runtime: "1 * attempt"}
   assumptions: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
   resonance_sweep: {mem_mb: "600 * attempt"}
-  resonance_check: {mem_mb: "500 * attempt", runtime: "1 * attempt"}
+  resonance_check: {mem_mb: "600 * attempt", runtime: "1 * attempt"}
 
 # Short jobs travel together, so a run pays a few queue waits, not one per second of work.
 # A group job holds this many connected pieces of the job graph (group-components):

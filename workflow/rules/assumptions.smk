@@ -16,8 +16,8 @@ rule assumptions:
         "figures"
     threads: 1
     resources:
-        mem_mb=JOB_MB + 200,  # 141 MB peak measured
-        runtime=1,  # 5 CPU s
+        mem_mb=JOB_MB + 200,  # 148 MB peak measured
+        runtime=1,  # 3.9 CPU s
     params:
         code=CODE_HASH,
         orthogonality=CFG["orthogonality"],

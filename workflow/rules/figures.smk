@@ -25,8 +25,8 @@ if SHAPE_FIGURES:
             "figures"
         threads: 1
         resources:
-            mem_mb=JOB_MB + 200,  # 150 MB peak measured
-            runtime=1,  # 5 CPU s for Figs. 4-7
+            mem_mb=JOB_MB + 300,  # 164 MB peak measured
+            runtime=1,  # 5.4 CPU s for Figs. 4-7
         params:
             code=VIEW_HASH,
             figures=[CFG["mode_shapes"][f] for f in SHAPE_FIGURES],
@@ -58,8 +58,8 @@ rule static_deflection:
         "figures"
     threads: 1
     resources:
-        mem_mb=JOB_MB + 200,  # 137 MB peak measured
-        runtime=1,  # 2 CPU s
+        mem_mb=JOB_MB + 200,  # 153 MB peak measured
+        runtime=1,  # 2.0 CPU s
     params:
         code=VIEW_HASH,
         cfg=CFG["static_deflection"],

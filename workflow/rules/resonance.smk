@@ -22,8 +22,8 @@ if RES_FIGURES:
             "figures"
         threads: 1
         resources:
-            mem_mb=JOB_MB + 200,  # 150 MB peak measured
-            runtime=1,  # 8 CPU s for Figs. 8-15
+            mem_mb=JOB_MB + 300,  # 197 MB peak measured
+            runtime=1,  # 6.7 CPU s for Figs. 8-15
         params:
             code=VIEW_HASH,
             res=RES_PARAMS,
@@ -80,8 +80,8 @@ rule resonance_check:
         "sweep"
     threads: 1
     resources:
-        mem_mb=JOB_MB + 200,  # 144 MB peak measured
-        runtime=1,  # 3 CPU s
+        mem_mb=JOB_MB + 300,  # 183 MB peak measured
+        runtime=1,  # 2.9 CPU s
     params:
         code=VIEW_HASH,
         res=RES_PARAMS,
