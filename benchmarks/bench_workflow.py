@@ -11,10 +11,12 @@ report) is timed cold (targets: <= 40 s wall, <= 60 CPU-s on 2 idle cores) and a
 Every run prints wall seconds and CPU seconds (user + system of snakemake and all its job
 processes: ``resource.getrusage(RUSAGE_CHILDREN)``). After a cold run, a table per phase
 (solve: the eigenvalue studies; figures: the figure datasets; integrate: the resonance
-check's sweeps; plot; render: snapshot, diff and report) and per rule, from the ``cost``
-line each job writes at the end of its log (:func:`flexarm.studies.workflow.logged`):
-jobs, CPU seconds before the job's work (interpreter, Snakemake's preamble, imports) and
-in it, and the phase's wall seconds (the time during which at least one of its jobs ran).
+check's sweeps and their merge; plot: the drawing, timed inside the study, figure and check
+jobs that also draw, and the continuum plot; render: snapshot, diff and report) and per
+rule, from the ``cost`` line each job writes at the end of its log
+(:func:`flexarm.studies.workflow.logged`, whose ``phases`` split a job's work): jobs,
+CPU seconds before the job's work (interpreter, Snakemake's preamble, imports) and in it,
+and the wall seconds of the phase's own rules (the time during which one of them ran).
 Snakemake's own CPU is the rest.
 
     python benchmarks/bench_workflow.py [--keep] [--skip-full]
@@ -43,7 +45,7 @@ PHASES = {
     "solve": ("solve_chunk", "study", "study_with_table"),
     "figures": ("mode_shapes", "static_deflection", "resonance_figures", "assumptions"),
     "integrate": ("resonance_sweep", "resonance_check"),
-    "plot": ("plot_",),
+    "plot": ("plot_continuum",),
     "render": ("report", "diff"),
 }
 
@@ -93,31 +95,50 @@ def _union(intervals):
 
 
 def print_costs(wd, wall, cpu):
-    """The per-phase and per-rule table of a cold run (from the jobs' cost lines)."""
+    """The per-phase and per-rule table of a cold run (from the jobs' cost lines).
+
+    A job's start-up counts for its rule's phase (:data:`PHASES`); its work for the phases
+    it timed itself (a study job: ``solve`` and ``plot``; a figure job: ``figures`` and
+    ``plot``; the check: ``integrate`` and ``plot``), the rest of it for its rule's phase.
+    Wall seconds are those of the phase's own rules (a job that also draws counts whole).
+    """
     costs = job_costs(wd)
     rules = defaultdict(list)
     for rule, c in costs:
         rules[rule].append(c)
+    phase_cpu = defaultdict(lambda: [0, 0.0, 0.0])   # jobs, start-up, work
+    spans = defaultdict(list)
+    for rule, c in costs:
+        home = phase_of(rule)
+        timed = c.get("phases", {})
+        phase_cpu[home][0] += 1
+        phase_cpu[home][1] += c["startup_cpu"]
+        phase_cpu[home][2] += c["job_cpu"] - sum(timed.values())
+        for name, sec in timed.items():
+            phase_cpu[name][2] += sec
+        if c["start"] is not None:
+            spans[home].append((c["start"], c["end"]))
     print(f"  {'phase / rule':24s} {'jobs':>4s} {'start-up':>9s} {'work':>8s} {'CPU-s':>7s}"
           f" {'per job':>8s} {'wall s':>7s}")
-    phases = defaultdict(list)
-    for rule in rules:
-        phases[phase_of(rule)].append(rule)
     jobs_cpu = 0.0
     for phase in [*PHASES, "other"]:
-        if phase not in phases:
+        if phase not in phase_cpu:
             continue
-        cs = [c for r in phases[phase] for c in rules[r]]
-        spans = [(c["start"], c["end"]) for c in cs if c["start"] is not None]
-        st, wk = sum(c["startup_cpu"] for c in cs), sum(c["job_cpu"] for c in cs)
+        n, st, wk = phase_cpu[phase]
         jobs_cpu += st + wk
-        print(f"  {phase:24s} {len(cs):4d} {st:9.1f} {wk:8.1f} {st + wk:7.1f} "
-              f"{(st + wk) / len(cs):8.2f} {_union(spans):7.1f}")
-        for rule in sorted(phases[phase]):
+        per = f"{(st + wk) / n:8.2f}" if n else f"{'':8s}"
+        print(f"  {phase:24s} {n:4d} {st:9.1f} {wk:8.1f} {st + wk:7.1f} {per} "
+              f"{_union(spans[phase]):7.1f}")
+        for rule in sorted(r for r in rules if phase_of(r) == phase):
             rc = rules[rule]
             st, wk = sum(c["startup_cpu"] for c in rc), sum(c["job_cpu"] for c in rc)
+            parts = defaultdict(float)
+            for c in rc:
+                for name, sec in c.get("phases", {}).items():
+                    parts[name] += sec
+            split = ", ".join(f"{k} {v:.1f}" for k, v in sorted(parts.items()))
             print(f"    {rule:22s} {len(rc):4d} {st:9.1f} {wk:8.1f} {st + wk:7.1f} "
-                  f"{(st + wk) / len(rc):8.2f}")
+                  f"{(st + wk) / len(rc):8.2f}" + (f"   (work: {split})" if split else ""))
     n = len(costs)
     print(f"  {'all jobs':24s} {n:4d} {'':9s} {'':8s} {jobs_cpu:7.1f} {jobs_cpu / max(n, 1):8.2f}"
           f" {wall:7.1f}")

@@ -47,3 +47,18 @@ def test_job_cost_measures_from_the_split():
         # drift from time.time() by a fraction of a second)
         assert cost["start"] <= t0 + 1.0, cost
         assert cost["startup_wall"] >= -1.0, cost
+
+
+def test_a_job_times_its_phases(tmp_path):
+    # a job that computes and draws says how its work splits (benchmarks/bench_workflow.py)
+    log = tmp_path / "job.log"
+    with logged(log) as job:
+        for name, seconds in (("solve", 0.15), ("plot", 0.1), ("solve", 0.05)):
+            with job.phase(name):
+                t = time.process_time()
+                while time.process_time() - t < seconds:
+                    pass
+    cost = _cost_line(log)
+    assert list(cost["phases"]) == ["plot", "solve"]
+    assert cost["phases"]["solve"] >= 0.19 and 0.09 <= cost["phases"]["plot"] < 0.2
+    assert sum(cost["phases"].values()) <= cost["job_cpu"] + 1e-3

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import flexarm
 
-__all__ = ["COMPUTING", "job_cost", "logged", "source_hash"]
+__all__ = ["COMPUTING", "JobLog", "job_cost", "logged", "source_hash"]
 
 #: The code that computes results: the two subpackages, and the package's ``__init__.py``
 #: (the version every dataset records).  A rule that writes results carries
@@ -22,15 +22,38 @@ __all__ = ["COMPUTING", "job_cost", "logged", "source_hash"]
 COMPUTING = ("__init__.py", "physics", "studies")
 
 
+class JobLog:
+    """What :func:`logged` yields: ``log(msg)`` writes a line to the job's log, and
+    ``with log.phase("plot"):`` counts the CPU seconds of a block under a phase name
+    (``solve``, ``figures``, ``integrate``, ``plot``, ``render``), so that a job that both
+    computes and draws reports each part (the ``phases`` of its cost line)."""
+
+    def __init__(self, logger):
+        self._logger = logger
+        self.phases = {}
+
+    def __call__(self, msg, *args):
+        self._logger.info(msg, *args)
+
+    @contextlib.contextmanager
+    def phase(self, name):
+        cpu0 = _cpu()
+        try:
+            yield
+        finally:
+            self.phases[name] = round(self.phases.get(name, 0.0) + _cpu() - cpu0, 3)
+
+
 @contextlib.contextmanager
 def logged(path):
     """Send warnings, tracebacks and ``log(msg)`` lines of a script to ``path``.
 
-    Yields a function ``log(msg)``; an exception is written to the log and re-raised (so
-    Snakemake marks the job failed and removes its outputs).  The last line is the job's
-    cost (:func:`job_cost`): ``cost {json}`` with the CPU and wall seconds of the process
-    before the ``with`` block (interpreter, Snakemake's preamble, the script's imports) and
-    inside it, read by ``benchmarks/bench_workflow.py``.
+    Yields a :class:`JobLog` ``log``: ``log(msg)`` writes a line, ``log.phase(name)`` times a
+    part of the job.  An exception is written to the log and re-raised (so Snakemake marks
+    the job failed and removes its outputs).  The last line is the job's cost
+    (:func:`job_cost`): ``cost {json}`` with the CPU and wall seconds of the process before
+    the ``with`` block (interpreter, Snakemake's preamble, the script's imports) and inside
+    it, and the CPU seconds of each phase timed, read by ``benchmarks/bench_workflow.py``.
     """
     t_enter, cpu_enter = time.time(), _cpu()
     with open(path, "w") as fh:
@@ -38,13 +61,17 @@ def logged(path):
                             force=True)
         logging.captureWarnings(True)
         logger = logging.getLogger("flexarm")
+        log = JobLog(logger)
         try:
-            yield logger.info
+            yield log
         except BaseException:
             logger.exception("job failed")
             raise
         finally:
-            logger.info("cost %s", json.dumps(job_cost(t_enter, cpu_enter)))
+            cost = job_cost(t_enter, cpu_enter)
+            if log.phases:
+                cost["phases"] = dict(sorted(log.phases.items()))
+            logger.info("cost %s", json.dumps(cost))
             fh.flush()
             sys.stderr.flush()
 

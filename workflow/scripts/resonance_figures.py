@@ -10,10 +10,11 @@ with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake
     sm = snakemake  # noqa: F821
     for fig, data, figure in zip(sm.params.figures, sm.output.data, sm.output.figures,
                                  strict=True):
-        ds = resonance_figure_dataset(sm.params.res, fig)
-        write_netcdf(ds, data)
+        with log.phase("figures"):
+            ds = resonance_figure_dataset(sm.params.res, fig)
+            write_netcdf(ds, data)
         log(f"{dict(ds.sizes)} -> {data}")
-        with open_dataset(data) as ds:  # drawn from the file, as any reader sees it
+        with log.phase("plot"), open_dataset(data) as ds:  # drawn from the file written
             if fig["vary"]:
                 plot_family(ds, figure, vary=fig["vary"], title=fig["title"])
             else:
