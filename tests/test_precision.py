@@ -28,6 +28,12 @@ def test_mp_determinant_matches_float_determinant_where_float_is_safe():
                 ref, rel=1e-10)
 
 
+#: The 40-digit roots, (model, point, mode) -> root, polished from the first solver's root
+#: and shared with the second: its roots must lie within 1e-12 of the same proven roots
+#: (mp_polish_root proves a sign change within 1e-14 of each).
+_MP_ROOTS = {}
+
+
 @pytest.mark.parametrize("model", modal.MODELS)
 def test_roots_within_1e_12_of_40_digit_roots(model):
     rng = np.random.default_rng(11)
@@ -37,6 +43,11 @@ def test_roots_within_1e_12_of_40_digit_roots(model):
              "chi": rng.uniform(0.25, 4, n)}
     P["alpha_L"][0], P["alpha_M"][0], P["chi"][0] = 4.0, 4.0, 0.25     # delta = 8: steepest
     roots = modal.eigenvalues(**P, model=model)
-    worst = max(abs(mp_polish_root(x, {k: v[i] for k, v in P.items()}, model) - x)
-                for i in range(n) for x in roots[i])
+    for i in range(n):
+        for j, x in enumerate(roots[i]):
+            if (model, i, j) not in _MP_ROOTS:
+                _MP_ROOTS[model, i, j] = mp_polish_root(x, {k: v[i] for k, v in P.items()},
+                                                        model)
+    worst = max(abs(_MP_ROOTS[model, i, j] - x) for i in range(n)
+                for j, x in enumerate(roots[i]))
     assert worst < 1e-12, worst
