@@ -105,9 +105,9 @@ def runs(cluster, tmp_path_factory):
     work dirs and the SLURM run's output."""
     local = _workdir(tmp_path_factory.mktemp("local"))
     # The local run overlaps the SLURM one, at a lower priority: the SLURM jobs are the
-    # critical path (the plugin looks at the queue 5, 20, 45, 80 s after the submissions,
-    # so a group job that ends a little late costs a whole interval), the local run fills
-    # the CPU they leave idle while the plugin waits.
+    # critical path (the plugin looks at the queue at widening intervals, below, so a group
+    # job that ends a little late costs a whole interval), the local run fills the CPU
+    # they leave idle while the plugin waits.
     loc = subprocess.Popen([str(BIN / "snakemake"), "-s", str(SNAKEFILE),
                             "--workflow-profile", str(ROOT / "profiles" / "default")],
                            cwd=local, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
@@ -121,9 +121,12 @@ def runs(cluster, tmp_path_factory):
         res = _run([str(BIN / "snakemake"), "-s", str(SNAKEFILE),
                     "--profile", str(ROOT / "profiles" / "slurm"),
                     "--workflow-profile", str(ROOT / "profiles" / "default"),
-                    # the plugin waits 40 s before its first look at the queue; these jobs
-                    # take seconds
-                    "--slurm-init-seconds-before-status-checks", "5"],
+                    # The plugin looks at the queue this long after a submission and then
+                    # 10 s later each time than the time before (8, 26, 54, 92 s), back to
+                    # this once a job ended (its default, 40, is for long jobs). Here the
+                    # three first group jobs take about 30-50 s, the study's 6-8 s: 8 catches
+                    # both soon after they end (5 missed the study's by a second, 15 s lost)
+                    "--slurm-init-seconds-before-status-checks", "8"],
                    cwd=slurm, env=env, timeout=1800)
         assert res.returncode == 0, f"{res.stderr[-4000:]}\n{_logs(cluster['dir'])}"
     finally:
