@@ -18,6 +18,10 @@ def engine(request):
 
 pytest.importorskip("mpmath")  # flexarm.physics.reference imports it when called
 
+# one worker for the module (pytest -n, --dist loadgroup): the two solvers' checks share
+# the 40-digit roots (_MP_ROOTS)
+pytestmark = pytest.mark.xdist_group("test_precision")
+
 
 def test_mp_determinant_matches_float_determinant_where_float_is_safe():
     p = {"alpha_m1": 0.3, "alpha_m2": 2.0, "alpha_M": 1.7, "alpha_L": 0.6, "chi": 0.8}
