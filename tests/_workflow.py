@@ -3,8 +3,8 @@ and the README's command pointed at this repository's workflow.
 
 One clean run of it (fixture ``small_workflow`` in conftest.py) serves the workflow tests
 (tests/test_workflow.py) and the recovery tests (tests/test_recovery.py); under pytest-xdist
-both files carry ``xdist_group("small_workflow")`` so that, with ``--dist loadgroup``, one
-worker runs them and the run is made once.
+the tests that use it are put in one ``xdist_group`` (tests/conftest.py), so that, with
+``--dist loadgroup``, one worker runs them and the run is made once.
 """
 
 from __future__ import annotations

@@ -131,3 +131,12 @@ def small_workflow(tmp_path_factory):
     assert res.returncode == 0, res.stderr[-3000:]
     (wd / "console.txt").write_text(res.stderr + res.stdout)
     return wd, duration
+
+
+def pytest_collection_modifyitems(config, items):
+    """Tests that use the shared run of the small workflow go to one pytest-xdist worker
+    (``--dist loadgroup``, pyproject's addopts), so that the run is made once; the others,
+    the workflow tests with runs of their own included, are spread over the workers."""
+    for item in items:
+        if "small_workflow" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.xdist_group("small_workflow"))

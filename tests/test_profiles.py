@@ -17,7 +17,7 @@ pytestmark = pytest.mark.slow
 ROOT = Path(__file__).resolve().parent.parent
 SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
 #: Rules that run on the submit host (localrules), and the groups of the rest.
-LOCAL = {"plot_continuum", "report", "all"}
+LOCAL = {"report", "all"}
 GROUPS = {"solve_chunk": "solve", "study_with_table": "study", "mode_shapes": "figures",
           "static_deflection": "figures", "resonance_figures": "figures",
           "assumptions": "figures", "resonance_sweep": "sweep", "resonance_check": "sweep"}

@@ -19,8 +19,6 @@ from pathlib import Path
 import pytest
 from _workflow import BIN, make_workdir, readme_command
 
-pytestmark = pytest.mark.xdist_group("small_workflow")  # shares the fixture's run
-
 
 def run(wd, *args):
     return subprocess.run(readme_command(*args), cwd=wd, capture_output=True, text=True,
@@ -117,16 +115,18 @@ def test_overwritten_file_is_named_with_the_command_that_rebuilds_it(clean, tmp_
 def test_damaged_reference_fails_in_the_report_and_for_snakemake_diff(clean, tmp_path):
     clean_dir, _ = clean
     wd = _copy(clean_dir, tmp_path / "wd")
+    # an accepted reference: the report and `snakemake diff` PASS against it
+    # (tests/test_workflow.py::test_changes_page_against_a_reference); then one of its files
+    # is truncated
     accepted = subprocess.run([str(BIN / "flexarm"), "accept"], cwd=wd, capture_output=True,
                               text=True, check=False)
     assert accepted.returncode == 0, accepted.stderr
-    assert run(wd).returncode == 0 and run(wd, "diff").returncode == 0
+    assert flexarm_diff(wd / "report" / "reference", wd / "results" / "snapshot").returncode == 0
 
     def headline():
         html = (wd / "results" / "report" / "index.html").read_text()
         return html.split("Changes against the reference</a> — ", 1)[1].split("<", 1)[0]
 
-    assert headline().startswith("PASS")
     csv = wd / "report" / "reference" / "study.sweep.csv"
     csv.write_bytes(csv.read_bytes()[:200])
     assert run(wd).returncode == 0  # the report is built, and says FAIL

@@ -30,17 +30,17 @@ PROGRAMS = ("munged", "mungekey", "mariadb-install-db", "mariadbd", "slurmdbd", 
             "slurmd", "sbatch", "srun", "sacct", "sacctmgr", "sinfo", "squeue", "scontrol")
 APT = "apt-get install slurm-wlm slurmdbd munge mariadb-server"
 
-# The pinned config's computing jobs: 6 solver chunks (6 points, 3 per job, 3 models), the
+# The pinned config's computing jobs: 2 solver chunks (6 points, 3 per job, 1 model), the
 # study's merge, comparison and figure, the figures (mode shapes, static deflection,
 # frequency responses: a job each) and the assumptions (orthogonality, normalisations and
 # eq. 33: one job), 4 sweep chunks (2 per direction) and the check; in four group jobs
 # (profiles/slurm: group-components): solve, study, figures, sweep.
-COMPUTING = {"solve_chunk": 6, "study_with_table": 1, "mode_shapes": 1, "static_deflection": 1,
+COMPUTING = {"solve_chunk": 2, "study_with_table": 1, "mode_shapes": 1, "static_deflection": 1,
              "resonance_figures": 1, "assumptions": 1, "resonance_sweep": 4,
              "resonance_check": 1}
 GROUPS = ["figures", "solve", "study", "sweep"]
 # What runs on the submit host (localrules).
-LOCAL = {"plot_continuum": 1, "report": 1, "all": 1}
+LOCAL = {"report": 1, "all": 1}
 
 pytestmark = [pytest.mark.slow, pytest.mark.slurm]
 

@@ -14,8 +14,6 @@ from _workflow import ROOT, SMALL, make_workdir, snakemake
 
 from flexarm.view.mathtext import symbol_html
 
-pytestmark = pytest.mark.xdist_group("small_workflow")  # shares the fixture's run
-
 
 @pytest.fixture()
 def built(small_workflow):

@@ -1,6 +1,6 @@
 # A small config for tests/test_slurm.py, pinned here (tests never read config/config.yaml):
-# the paper's Table 3 study (as in config/config.yaml, cut into chunks of 3 points so that
-# the solver's group job holds several chunks), one mode-shape figure, one frequency-response
+# the paper's Table 3 study for the published model (cut into chunks of 3 points so that the
+# solver's group job holds two chunks), one mode-shape figure, one frequency-response
 # figure and a short numerical check (two jobs per sweep direction). Every job is a job step
 # that starts Snakemake (2.5-4.5 CPU s), so the config is as small as it can be and still
 # show the groups, the sweep's chain and the comparison.
@@ -12,6 +12,7 @@ studies:
     vary: [chi]
     values: [0.5, 0.75, 1, 1.25, 1.5, 2]
     published: table3
+    models: [published]
 mode_shapes:
   fig6:
     title: Fig. 6
