@@ -77,8 +77,10 @@ def test_continuum_kernel_matches_to_rounding_on_the_papers_ranges():
     np.testing.assert_allclose(got, ref, rtol=0, atol=2e-12)
 
 
-def test_kernel_errors_are_raised_not_returned():
-    # a status from the kernel becomes a RuntimeError naming it (here: one Newton step)
+def test_kernel_errors_are_raised_not_returned(compiled_solvers):
+    # a status from the kernel becomes a RuntimeError naming it (here: one Newton step); the
+    # kernel must answer this one-point call (in a process that has not loaded it, "auto"
+    # would give it to the numpy solver, and the test passed only after another had)
     old = modal._KERNEL_CST.copy()
     try:
         modal._KERNEL_CST[4] = 1             # _MAX_ITER
