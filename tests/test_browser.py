@@ -153,6 +153,7 @@ def test_checker_requires_an_existing_file(tmp_path):
         check_report(tmp_path / "index.html")
 
 
+@pytest.mark.slow  # a check of the workflow's output, in a real browser (about 2 s)
 def test_report_in_browser():
     """The built report: images decode, links resolve, no console errors, sections full."""
     report = Path(os.environ.get("FLEXARM_REPORT", REPO / "results" / "report" / "index.html"))
