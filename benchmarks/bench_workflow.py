@@ -173,6 +173,10 @@ def main():
     full = yaml.safe_load((wd / "config" / "config.yaml").read_text())
     tables_only = {k: v for k, v in full.items() if k not in ("mode_shapes", "resonance")}
     tables_only["resonance"] = {"figures": {}, "check": {"enabled": False}}
+    tolerances = (tables_only.get("tolerances") or {}).get("datasets")
+    if tolerances:  # only those of datasets this config still makes
+        tables_only["tolerances"]["datasets"] = {
+            k: v for k, v in tolerances.items() if k.startswith(("study.", "table."))}
     (wd / "config" / "config.yaml").write_text(yaml.safe_dump(tables_only, sort_keys=False))
     print(f"load average (1, 5, 15 min) at the start: {_load()}")
     cold, cold_cpu, _ = run(wd)
