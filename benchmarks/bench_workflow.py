@@ -149,7 +149,7 @@ def planned(wd):
     _, _, out = run(wd, "-n")
     jobs, rule = [], None
     for line in out.splitlines():
-        if line.startswith(("rule ", "localrule ")):
+        if line.strip().startswith(("rule ", "localrule ")):  # group jobs print indented
             rule = line.split()[1].rstrip(":")
             if rule in ("report", "all"):
                 jobs.append((rule, ""))
