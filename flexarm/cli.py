@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 
 from flexarm.physics import eigen, modal
@@ -146,7 +147,23 @@ _DELEGATED = {"diff": _diff, "accept": _accept}
 
 
 def main(argv=None):
-    """Entry point of the ``flexarm`` console script; returns the exit status."""
+    """Entry point of the ``flexarm`` console script; returns the exit status.
+
+    When the reader of the output goes away first (``flexarm eigen --json | head -c 1``),
+    the command stops without a traceback and exits 1, as Python's documentation advises
+    for a broken pipe.
+    """
+    try:
+        return _main(argv)
+    except BrokenPipeError:
+        # what is still buffered for stdout goes nowhere, so that the interpreter's flush at
+        # exit does not raise again
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 1
+
+
+def _main(argv):
     argv = sys.argv[1:] if argv is None else list(argv)
     if argv and argv[0] in _DELEGATED:
         return _DELEGATED[argv[0]](argv[1:])

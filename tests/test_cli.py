@@ -1,6 +1,7 @@
 """`flexarm eigen`: plain and JSON output, errors on stderr with exit status 2."""
 
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -89,3 +90,17 @@ def test_resonance_plain_and_errors(capsys):
     assert code == 0 and "jump-up (B)" in out and "jump-down (E)" in out
     code, out, err = run(capsys, "resonance", "--damping", "-1")
     assert code == 2 and out == "" and "mu2" in err
+
+
+@pytest.mark.parametrize("command", [["eigen", "--json"], ["eigen"], ["resonance", "--json"]])
+def test_a_reader_that_goes_away_gets_no_traceback(command):
+    # `flexarm eigen --json | head -c 1`: the pipe's reader is gone before flexarm writes
+    read, write = os.pipe()
+    os.close(read)
+    try:
+        res = subprocess.run([sys.executable, "-m", "flexarm", *command], stdout=write,
+                             stderr=subprocess.PIPE, text=True, check=False)
+    finally:
+        os.close(write)
+    assert res.returncode == 1, res.stderr
+    assert "Traceback" not in res.stderr and "BrokenPipeError" not in res.stderr, res.stderr
