@@ -9,9 +9,8 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from flexarm.physics.resonance.integrate import read_sweep_state, write_sweep_state
 from flexarm.regression.files import FILE_MODE, atomic_write, replacing
-from flexarm.studies.io import write_netcdf
+from flexarm.studies.io import read_sweep_state, write_netcdf, write_sweep_state
 
 
 def _mode(path):

@@ -10,6 +10,7 @@ from scipy.integrate import quad
 
 from flexarm.physics import modal
 from flexarm.physics import resonance as res
+from flexarm.studies.io import read_sweep_state, write_sweep_state
 
 A0 = 0.02
 MU2 = 0.1
@@ -535,8 +536,8 @@ def test_sweep_state_roundtrips_through_json_and_attrs(coeffs, tmp_path):
     assert res.sweep_state(_roundtrip(whole, tmp_path / "w.nc")) == final
     # chunked as the workflow does: final state of chunk 1 -> JSON file -> chunk 2
     first, f1 = _fast_sweep(coeffs, [1.5])
-    path = res.write_sweep_state(f1, tmp_path / "state" / "chunk0.json")
-    st = res.read_sweep_state(path)
+    path = write_sweep_state(f1, tmp_path / "state" / "chunk0.json")
+    st = read_sweep_state(path)
     assert st == f1 and json.loads(path.read_text())["y"] == f1["y"]      # exact floats
     second, f2 = _fast_sweep(coeffs, [2.3], state=st)
     # the state carries link 1's period and the position in the sweep: chunked is whole,
@@ -549,22 +550,22 @@ def test_sweep_state_roundtrips_through_json_and_attrs(coeffs, tmp_path):
     # a state without period or position (written by hand, or an older file): the
     # period is measured from y and the order starts at 0
     bare = {"tau": st["tau"], "y": st["y"]}
-    res.write_sweep_state(bare, tmp_path / "bare.json")
-    assert res.read_sweep_state(tmp_path / "bare.json") == {**bare, "escaped": False,
+    write_sweep_state(bare, tmp_path / "bare.json")
+    assert read_sweep_state(tmp_path / "bare.json") == {**bare, "escaped": False,
                                                              "period": None, "position": 0}
     third, _ = _fast_sweep(coeffs, [2.3], state=bare)
     assert list(third.order.values) == [0]
     assert float(third.b[0]) == pytest.approx(float(whole.b[1]), rel=1e-6)
     for bad in ({"position": -1}, {"position": 1.5}, {"period": 0.0}, {"period": "x"}):
         with pytest.raises(ValueError):
-            res.write_sweep_state({**bare, **bad}, tmp_path / "bad.json")
+            write_sweep_state({**bare, **bad}, tmp_path / "bad.json")
     # initial_state is a valid state file too; an escaped state stops the next chunk
-    res.write_sweep_state(res.initial_state(1.5, coeffs, a0=A0, mu2=MU2), tmp_path / "i.json")
-    assert res.read_sweep_state(tmp_path / "i.json")["escaped"] is False
+    write_sweep_state(res.initial_state(1.5, coeffs, a0=A0, mu2=MU2), tmp_path / "i.json")
+    assert read_sweep_state(tmp_path / "i.json")["escaped"] is False
     esc, fe = _fast_sweep(coeffs, [2.4, 2.5], state={**f2, "escaped": True})
     assert bool(esc.escaped.all()) and np.all(np.isnan(esc.b.values)) and fe["escaped"]
     assert esc.attrs["final_escaped"] == 1
     with pytest.raises(ValueError):
-        res.write_sweep_state({"tau": 0.0, "y": [0.0, float("nan"), 0.0, 0.0]}, tmp_path / "x")
+        write_sweep_state({"tau": 0.0, "y": [0.0, float("nan"), 0.0, 0.0]}, tmp_path / "x")
     with pytest.raises(ValueError):
         res.sweep_state(first.drop_attrs())

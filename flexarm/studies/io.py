@@ -36,7 +36,7 @@ from xarray.backends.netCDF4_ import NetCDF4ArrayWrapper
 
 import flexarm
 from flexarm.physics import eigen, modal
-from flexarm.regression.files import replacing
+from flexarm.regression.files import atomic_write, replacing
 from flexarm.studies.grid import Grid
 from flexarm.studies.recovery import damage
 
@@ -50,8 +50,10 @@ __all__ = [
     "chunk_dataset",
     "merge_study",
     "open_dataset",
+    "read_sweep_state",
     "solve_study",
     "write_netcdf",
+    "write_sweep_state",
 ]
 
 #: CF version the study files follow.
@@ -123,6 +125,23 @@ def write_netcdf(ds, path, *, compress=True):
     numeric data variables zlib-compressed unless ``compress=False``."""
     with replacing(path) as tmp:
         ds.to_netcdf(tmp, engine="netcdf4", encoding=_encoding(ds) if compress else None)
+
+
+def write_sweep_state(state, path):
+    """Write a sweep state of the numerical check (``final_state`` of
+    :func:`flexarm.physics.resonance.simulate_sweep`, or an ``initial_state``) to the small
+    JSON file the next chunk's job reads (:func:`.resonance.sweep_state_json`), atomically
+    (:func:`flexarm.regression.files.atomic_write`); returns the path."""
+    from flexarm.physics.resonance import sweep_state_json  # not in every job that uses io
+
+    return atomic_write(path, sweep_state_json(state))
+
+
+def read_sweep_state(path):
+    """The state in a file written by :func:`write_sweep_state` (an error names the file)."""
+    from flexarm.physics.resonance import sweep_state_from_json
+
+    return sweep_state_from_json(Path(path).read_text(encoding="utf-8"), str(path))
 
 
 #: Points solved per call of the solver inside a job (progress is logged after each): as

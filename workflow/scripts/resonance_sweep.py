@@ -1,8 +1,7 @@
 """One chunk of the up- or down-sweep of the numerical check (Snakemake script)."""
 
-from flexarm.physics.resonance import read_sweep_state, write_sweep_state
 from flexarm.studies.figures import resonance_sweep_chunk
-from flexarm.studies.io import write_netcdf
+from flexarm.studies.io import read_sweep_state, write_netcdf, write_sweep_state
 from flexarm.studies.workflow import logged
 
 with logged(snakemake.log[0]) as log:  # noqa: F821 - injected by Snakemake

@@ -60,10 +60,10 @@ from flexarm.physics.resonance.integrate import (
     compare_with_perturbation,
     escape_check,
     initial_state,
-    read_sweep_state,
     simulate_sweep,
     sweep_state,
-    write_sweep_state,
+    sweep_state_from_json,
+    sweep_state_json,
 )
 from flexarm.physics.resonance.projection import (
     COEFFICIENTS,
@@ -148,7 +148,6 @@ __all__ = [
     "mode_scale",
     "psi1",
     "psi2",
-    "read_sweep_state",
     "saddle_nodes",
     "sigma_of_b",
     "simulate_sweep",
@@ -156,8 +155,9 @@ __all__ = [
     "steady_state",
     "summary",
     "sweep_state",
+    "sweep_state_from_json",
+    "sweep_state_json",
     "trend_rows",
     "trend_table",
     "validity_range",
-    "write_sweep_state",
 ]

@@ -1,7 +1,8 @@
 """Direct integration of the modal equations (31)-(32): the numerical check of the slow flow.
 
 A sweep of the detuning, continued from chunk to chunk through small state files
-(:func:`simulate_sweep`, :func:`write_sweep_state`, :func:`read_sweep_state`), its
+(:func:`simulate_sweep`; the files' text: :func:`sweep_state_json`,
+:func:`sweep_state_from_json`; written and read by :mod:`flexarm.studies.io`), its
 comparison with the perturbation amplitudes (:func:`compare_with_perturbation`) and the
 escape from the paper's stated initial state (:func:`escape_check`).  SPEC.md section 6;
 convention: :mod:`flexarm.physics.resonance`.
@@ -9,12 +10,8 @@ convention: :mod:`flexarm.physics.resonance`.
 
 from __future__ import annotations
 
-import contextlib
 import json
 import math
-import os
-import tempfile
-from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
@@ -41,17 +38,11 @@ __all__ = [
     "compare_with_perturbation",
     "escape_check",
     "initial_state",
-    "read_sweep_state",
     "simulate_sweep",
     "sweep_state",
-    "write_sweep_state",
+    "sweep_state_from_json",
+    "sweep_state_json",
 ]
-
-#: Mode of a written sweep state: what ``open(path, "w")`` gives under the umask (mkstemp
-#: would leave 0600, unreadable to the group on a shared file system).
-_UMASK = os.umask(0)
-os.umask(_UMASK)
-_FILE_MODE = 0o666 & ~_UMASK
 
 # ---------------------------------------------------------------------------------------
 # Direct integration of eqs. (31)-(32): a sweep of the detuning
@@ -169,13 +160,13 @@ def simulate_sweep(
         Small parameter and link-2 damping [-].
     state : dict, optional
         ``{"tau": float, "y": [u1, u1', u2, u2']}`` to continue from (the
-        ``final_state`` of a previous chunk, e.g. via :func:`write_sweep_state` /
-        :func:`read_sweep_state` or :func:`sweep_state`); default: ``u1 = eps a0``,
-        rest elsewhere.  A state with ``"escaped": True`` (a previous chunk escaped)
-        gives all points NaN and ``escaped`` True without integrating.  A previous
-        chunk's state also holds ``"period"`` (link 1's period, measured from ``y``
-        when absent or None) and ``"position"`` (detunings swept before, default 0:
-        the first ``order``).
+        ``final_state`` of a previous chunk, e.g. via its state file
+        (:func:`flexarm.studies.io.write_sweep_state`, ``read_sweep_state``) or
+        :func:`sweep_state`); default: ``u1 = eps a0``, rest elsewhere.  A state with
+        ``"escaped": True`` (a previous chunk escaped) gives all points NaN and
+        ``escaped`` True without integrating.  A previous chunk's state also holds
+        ``"period"`` (link 1's period, measured from ``y`` when absent or None) and
+        ``"position"`` (detunings swept before, default 0: the first ``order``).
     driver : {"compiled", "scipy"}
         ``"compiled"`` (default): scipy's DOP853 algorithm compiled with numba
         (:mod:`flexarm.physics.resonance._dop853`, about 200x faster); ``"scipy"``:
@@ -487,12 +478,13 @@ def sweep_state(ds):
             "period": period if math.isfinite(period) else None, "position": int(position)}
 
 
-def write_sweep_state(state, path):
-    """Write a sweep state (``final_state``, :func:`initial_state`) as a small JSON file.
+def sweep_state_json(state):
+    """A sweep state (``final_state``, :func:`initial_state`) as the text of its small JSON
+    file (:func:`flexarm.studies.io.write_sweep_state` writes it atomically).
 
-    Floats are written by :func:`json.dumps` (shortest repr, exact round trip); the file
-    is replaced atomically.  ``escaped`` defaults to False, ``period`` to None (JSON
-    null, also for a NaN period: measured again by the next chunk), ``position`` to 0.
+    Floats are written by :func:`json.dumps` (shortest repr, exact round trip).
+    ``escaped`` defaults to False, ``period`` to None (JSON null, also for a NaN period:
+    measured again by the next chunk), ``position`` to 0.
     """
     y = [float(v) for v in state["y"]]
     if len(y) != 4 or not all(math.isfinite(v) for v in y):
@@ -500,36 +492,21 @@ def write_sweep_state(state, path):
     period, position = _state_period_position(state, "state")
     out = {"tau": float(state["tau"]), "y": y, "escaped": bool(state.get("escaped", False)),
            "period": period, "position": position}
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    # A unique temporary file beside the target, renamed over it (flexarm.regression.files
-    # does the same for every other output; physics imports no other part of flexarm).
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(json.dumps(out, indent=1, sort_keys=True) + "\n")
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.chmod(tmp, _FILE_MODE)
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
-        raise
-    return path
+    return json.dumps(out, indent=1, sort_keys=True) + "\n"
 
 
-def read_sweep_state(path):
-    """Read a state written by :func:`write_sweep_state`.
+def sweep_state_from_json(text, source="state"):
+    """The state in a text written by :func:`sweep_state_json`; ``source`` (the file) names
+    it in an error.
 
     Returns ``{"tau", "y", "escaped", "period", "position"}`` (``period`` None when the
-    file holds none).
+    text holds none).
     """
-    d = json.loads(Path(path).read_text())
+    d = json.loads(text)
     y = [float(v) for v in d["y"]]
     if len(y) != 4 or not all(math.isfinite(v) for v in y):
-        raise ValueError(f"{path}: 'y' must be 4 finite numbers")
-    period, position = _state_period_position(d, str(path))
+        raise ValueError(f"{source}: 'y' must be 4 finite numbers")
+    period, position = _state_period_position(d, source)
     return {"tau": float(d["tau"]), "y": y, "escaped": bool(d.get("escaped", False)),
             "period": period, "position": position}
 
