@@ -86,6 +86,11 @@ def _names_pattern(names):
     return "|".join(names) if names else "(?!x)x"
 
 
+def study_rule(study):
+    """The rule of a study's job (rules/eigen.smk): with a printed table, or without."""
+    return "study_with_table" if CFG["studies"][study]["published"] else "study"
+
+
 #: The two study rules (rules/eigen.smk): with a printed table to compare with, or without.
 PRINTED_STUDIES = _names_pattern([s for s in STUDIES if CFG["studies"][s]["published"]])
 UNPRINTED_STUDIES = _names_pattern([s for s in STUDIES if not CFG["studies"][s]["published"]])
@@ -298,7 +303,7 @@ def trace_items():
 
     out = {}
     for s in STUDIES:
-        made_by = "study_with_table" if CFG["studies"][s]["published"] else "study"
+        made_by = study_rule(s)
         path = f"results/studies/{s}.nc"
         out[f"study:{s}"] = [data(made_by, path)]
         if not solved_in_study_job(s):
@@ -311,13 +316,7 @@ def trace_items():
         data("mode_shapes", f"results/figures/shapes-{f}.nc") for f in SHAPE_FIGURES
     ] + [_made_by("report")]
     out["static"] = [data("static_deflection", "results/figures/static_deflection.nc")]
-    out["continuum"] = [
-        data(
-            "study_with_table" if CFG["studies"][s]["published"] else "study",
-            f"results/studies/{s}.nc",
-        )
-        for s in CONTINUUM_STUDIES
-    ]
+    out["continuum"] = [data(study_rule(s), f"results/studies/{s}.nc") for s in CONTINUUM_STUDIES]
     out["continuum"].append(_made_by("plot_continuum"))
     for f in RES_FIGURES:
         out[f"resonance:{f}"] = [data("resonance_figures", f"results/figures/resonance-{f}.nc")]
