@@ -87,7 +87,8 @@ def _names_pattern(names):
 
 
 def study_rule(study):
-    """The rule of a study's job (rules/eigen.smk): with a printed table, or without."""
+    """Which of the two study rules in rules/eigen.smk makes a study's job (with a printed
+    table to compare with, or without)."""
     return "study_with_table" if CFG["studies"][study]["published"] else "study"
 
 
